@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.20)
+project(Kestrel VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(KESTREL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(KESTREL_BUILD_TESTS "Build the test suite" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(KESTREL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(tinyxml2 REQUIRED)
+
+# Where the public reference data lives when KESTREL_REFERENCE_DIR is not set at run time.
+set(KESTREL_DEFAULT_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/../shared/reference")
+
+add_subdirectory(engine)
+add_subdirectory(tools)
+if(KESTREL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

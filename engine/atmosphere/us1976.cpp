@@ -1,0 +1,122 @@
+#include "atmosphere/us1976.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace kestrel {
+
+namespace {
+
+using Atm = StandardAtmosphere1976;
+
+// Table 2-1 (US 1976 table 4): base geopotential height [m'], lapse rate dT_M/dH [K/m'],
+// base molecular-scale temperature [K]. Base pressures are derived, not copied (errata).
+struct Layer {
+    double H;
+    double lapse;
+    double T;
+};
+constexpr std::array<Layer, 7> layers{{
+    {0.0, -6.5e-3, 288.15},
+    {11000.0, 0.0, 216.65},
+    {20000.0, 1.0e-3, 216.65},
+    {32000.0, 2.8e-3, 228.65},
+    {47000.0, 0.0, 270.65},
+    {51000.0, -2.8e-3, 270.65},
+    {71000.0, -2.0e-3, 214.65},
+}};
+
+constexpr double g0_M0_over_R = Atm::g0 * Atm::M0 / Atm::R_star;   // [K/m']
+
+// Molecular-weight ratio M/M0 from 80 km to 86 km geometric every 0.5 km (US 1976 table 8).
+constexpr double mw_ratio_z0 = 80000.0;
+constexpr double mw_ratio_dz = 500.0;
+constexpr std::array<double, 13> mw_ratio{{1.000000, 0.999996, 0.999989, 0.999971, 0.999941,
+                                           0.999909, 0.999870, 0.999829, 0.999786, 0.999741,
+                                           0.999694, 0.999641, 0.999579}};
+
+constexpr double H_min = Atm::geopotential_from_geometric(Atm::min_geometric_height);
+constexpr double H_max = Atm::geopotential_from_geometric(Atm::max_geometric_height);
+constexpr double H_mw_start = Atm::geopotential_from_geometric(mw_ratio_z0);
+
+// Index of the layer holding H; layers[0] extends below 0 and the last above 84.852 km.
+int layer_index(double H)
+{
+    int j = static_cast<int>(layers.size()) - 1;
+    while (j > 0 && H < layers[static_cast<std::size_t>(j)].H)
+        --j;
+    return j;
+}
+
+// Pressure at H from the base of layer j (eq. 2.39, and eq. 2.40 with the errata sign).
+double layer_pressure(const Layer& L, double p_base, double H)
+{
+    const double dH = H - L.H;
+    if (L.lapse == 0.0)
+        return p_base * std::exp(-g0_M0_over_R * dH / L.T);
+    const double T = L.T + L.lapse * dH;
+    return p_base * std::pow(L.T / T, g0_M0_over_R / L.lapse);
+}
+
+// M/M0 at geopotential H (1 below 80 km geometric), linear in geometric height as in table 8.
+double molecular_weight_ratio(double H)
+{
+    if (H <= H_mw_start)
+        return 1.0;
+    const double s = (Atm::geometric_from_geopotential(H) - mw_ratio_z0) / mw_ratio_dz;
+    const double i_max = static_cast<double>(mw_ratio.size() - 1);
+    const double sc = std::clamp(s, 0.0, i_max);
+    const auto i = std::min(static_cast<std::size_t>(sc), mw_ratio.size() - 2);
+    const double t = sc - static_cast<double>(i);
+    return mw_ratio[i] + t * (mw_ratio[i + 1] - mw_ratio[i]);
+}
+
+} // namespace
+
+StandardAtmosphere1976::StandardAtmosphere1976(double temperature_offset)
+    : temperature_offset_(temperature_offset)
+{
+    static_assert(layers.size() == layer_count, "one base pressure per layer of table 2-1");
+    base_pressure_[0] = p0;
+    for (std::size_t j = 1; j < layers.size(); ++j)
+        base_pressure_[j] = layer_pressure(layers[j - 1], base_pressure_[j - 1], layers[j].H);
+
+    // The coldest standard temperature is at the top (T ~ 186.87 K).
+    const double T_top = layers.back().T + layers.back().lapse * (H_max - layers.back().H);
+    const double T_min_kinetic = T_top * molecular_weight_ratio(H_max);
+    if (!std::isfinite(temperature_offset) || T_min_kinetic + temperature_offset <= 0.0)
+        throw std::invalid_argument("US 1976 atmosphere: temperature offset must be finite and above "
+                                    + std::to_string(-T_min_kinetic) + " K, got "
+                                    + std::to_string(temperature_offset));
+}
+
+AirState StandardAtmosphere1976::at_geometric_height(double h) const
+{
+    return at_geopotential_height(geopotential_from_geometric(std::clamp(h, min_geometric_height,
+                                                                         max_geometric_height)));
+}
+
+AirState StandardAtmosphere1976::at_geopotential_height(double H) const
+{
+    H = std::clamp(H, H_min, H_max);
+    const int j = layer_index(H);
+    const Layer& L = layers[static_cast<std::size_t>(j)];
+
+    const double TM_std = L.T + L.lapse * (H - L.H);   // (eq. 2.38)
+    const double p = layer_pressure(L, base_pressure_[static_cast<std::size_t>(j)], H);
+    const double TM = TM_std + temperature_offset_;
+    const double T = TM_std * molecular_weight_ratio(H) + temperature_offset_;
+
+    AirState s;
+    s.temperature = T;
+    s.pressure = p;
+    s.density = p * M0 / (R_star * TM);                               // (eq. 2.41)
+    s.speed_of_sound = std::sqrt(gamma * R_star * TM / M0);           // (eq. 2.42)
+    s.dynamic_viscosity = beta_s * T * std::sqrt(T) / (T + sutherland_S);   // (eq. 2.43)
+    s.kinematic_viscosity = s.dynamic_viscosity / s.density;          // (eq. 2.44)
+    return s;
+}
+
+} // namespace kestrel

@@ -1,0 +1,137 @@
+#include "components/aero/coefficient.h"
+
+#include "xml/table_reader.h"
+
+namespace kestrel {
+namespace {
+
+Dimension inverse(const Dimension& d)
+{
+    Dimension r;
+    r.length = static_cast<std::int8_t>(-d.length);
+    r.mass = static_cast<std::int8_t>(-d.mass);
+    r.time = static_cast<std::int8_t>(-d.time);
+    r.temperature = static_cast<std::int8_t>(-d.temperature);
+    r.angle = static_cast<std::int8_t>(-d.angle);
+    return r;
+}
+
+CoefficientVariable read_variable(const XmlNode& where, const std::string& of, const BuildContext& ctx,
+                                  Dimension& dim)
+{
+    CoefficientVariable v;
+    if (of == "alpha") {
+        v.kind = CoefficientVariable::Kind::alpha;
+        dim = dim::angle;
+    } else if (of == "beta") {
+        v.kind = CoefficientVariable::Kind::beta;
+        dim = dim::angle;
+    } else if (of == "mach") {
+        v.kind = CoefficientVariable::Kind::mach;
+        dim = dim::none;
+    } else {
+        v.kind = CoefficientVariable::Kind::signal;
+        v.signal = ctx.read_signal(where, of);
+        dim = ctx.signals().info(v.signal).dim;
+    }
+    return v;
+}
+
+} // namespace
+
+double Coefficient::evaluate(const CoefficientInputs& in, const CoefficientTables& tables, TableHint* hints) const
+{
+    double sum = 0.0;
+    for (const auto& t : terms) {
+        switch (t.kind) {
+        case CoefficientTerm::Kind::constant: sum += t.gain; break;
+        case CoefficientTerm::Kind::damping: sum += t.gain * in.rate_hat[t.rate_axis]; break;
+        case CoefficientTerm::Kind::derivative: sum += t.gain * t.vars[0].value(in); break;
+        case CoefficientTerm::Kind::table1: sum += tables.t1[t.table](t.vars[0].value(in), hints[t.hint]); break;
+        case CoefficientTerm::Kind::table2:
+            sum += tables.t2[t.table](t.vars[0].value(in), t.vars[1].value(in), hints[t.hint], hints[t.hint + 1]);
+            break;
+        case CoefficientTerm::Kind::table3:
+            sum += tables.t3[t.table](t.vars[0].value(in), t.vars[1].value(in), t.vars[2].value(in), hints[t.hint],
+                                      hints[t.hint + 1], hints[t.hint + 2]);
+            break;
+        }
+    }
+    return sum;
+}
+
+bool Coefficient::uses(CoefficientVariable::Kind kind) const
+{
+    for (const auto& t : terms) {
+        const int n = t.kind == CoefficientTerm::Kind::derivative ? 1
+                      : t.kind == CoefficientTerm::Kind::table1   ? 1
+                      : t.kind == CoefficientTerm::Kind::table2   ? 2
+                      : t.kind == CoefficientTerm::Kind::table3   ? 3
+                                                                  : 0;
+        for (int i = 0; i < n; ++i)
+            if (t.vars[i].kind == kind)
+                return true;
+    }
+    return false;
+}
+
+Coefficient read_coefficient(const XmlNode& node, BuildContext& ctx, CoefficientTables& tables,
+                             std::uint32_t& next_hint)
+{
+    Coefficient c;
+    for (const auto& term : node.all_children()) {
+        CoefficientTerm t;
+        const std::string kind(term.name());
+        if (kind == "constant") {
+            t.kind = CoefficientTerm::Kind::constant;
+            t.gain = term.quantity(dim::none);
+        } else if (kind == "damping") {
+            t.kind = CoefficientTerm::Kind::damping;
+            const auto rate = term.choice_attribute("rate", {"p", "q", "r"}, nullptr);
+            t.rate_axis = static_cast<std::uint8_t>(rate == "p" ? 0 : rate == "q" ? 1 : 2);
+            t.gain = term.quantity(inverse(dim::angle), "1/rad");
+        } else if (kind == "derivative") {
+            t.kind = CoefficientTerm::Kind::derivative;
+            Dimension d;
+            t.vars[0] = read_variable(term, term.required_attribute("of"), ctx, d);
+            t.gain = term.quantity(inverse(d), d == dim::angle ? "1/rad" : nullptr);
+        } else if (kind == "table") {
+            std::vector<CoefficientVariable> vars;
+            auto loaded = read_table(
+                term,
+                [&](const XmlNode& axis, const std::string& of) {
+                    Dimension d;
+                    vars.push_back(read_variable(axis, of, ctx, d));
+                    return d;
+                },
+                dim::none);
+            for (std::size_t i = 0; i < vars.size(); ++i)
+                t.vars[i] = vars[i];
+            t.hint = next_hint;
+            next_hint += static_cast<std::uint32_t>(vars.size());
+            ctx.add_hints(static_cast<std::uint32_t>(vars.size()));
+            if (auto* t1 = std::get_if<Table1D>(&loaded.table)) {
+                t.kind = CoefficientTerm::Kind::table1;
+                t.table = static_cast<std::uint32_t>(tables.t1.size());
+                tables.t1.push_back(std::move(*t1));
+            } else if (auto* t2 = std::get_if<Table2D>(&loaded.table)) {
+                t.kind = CoefficientTerm::Kind::table2;
+                t.table = static_cast<std::uint32_t>(tables.t2.size());
+                tables.t2.push_back(std::move(*t2));
+            } else {
+                t.kind = CoefficientTerm::Kind::table3;
+                t.table = static_cast<std::uint32_t>(tables.t3.size());
+                tables.t3.push_back(std::move(std::get<Table3D>(loaded.table)));
+            }
+        } else {
+            term.fail("unknown coefficient term <" + kind +
+                      ">; expected one of <constant>, <damping rate=\"p|q|r\">, <derivative of=\"…\">, <table>");
+        }
+        c.terms.push_back(t);
+    }
+    if (c.terms.empty())
+        node.fail("empty coefficient: give at least one <constant>, <damping>, <derivative> or <table>");
+    return c;
+}
+
+} // namespace kestrel

@@ -1,0 +1,66 @@
+// One aerodynamic coefficient as a sum of terms: constants, tables of α, β, Mach or any signal,
+// rate-damping derivatives (C_lp·p·b/2V, C_mq·q·c/2V, …) and derivatives with respect to a signal.
+#pragma once
+
+#include "components/registry.h"
+#include "math/table.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace kestrel {
+
+// Everything a term may depend on at one evaluation.
+struct CoefficientInputs {
+    double alpha = 0.0, beta = 0.0, mach = 0.0;
+    double rate_hat[3] = {0.0, 0.0, 0.0}; // p·b/2V, q·c/2V, r·b/2V [rad], V floored
+    const double* signals = nullptr;
+};
+
+// What a term, or a table axis, is a function of.
+struct CoefficientVariable {
+    enum class Kind : std::uint8_t { alpha, beta, mach, signal } kind = Kind::alpha;
+    SignalId signal = 0;
+    double value(const CoefficientInputs& in) const
+    {
+        switch (kind) {
+        case Kind::alpha: return in.alpha;
+        case Kind::beta: return in.beta;
+        case Kind::mach: return in.mach;
+        case Kind::signal: return in.signals[signal];
+        }
+        return 0.0;
+    }
+};
+
+class CoefficientTables;
+
+struct CoefficientTerm {
+    enum class Kind : std::uint8_t { constant, damping, derivative, table1, table2, table3 } kind = Kind::constant;
+    double gain = 0.0;                // constant value, damping or derivative gain
+    std::uint8_t rate_axis = 0;       // damping: 0 p, 1 q, 2 r
+    CoefficientVariable vars[3];      // derivative: vars[0]; tables: one per axis
+    std::uint32_t table = 0;          // index into the kind's table list
+    std::uint32_t hint = 0;           // first hint, relative to the component
+};
+
+class CoefficientTables {
+public:
+    std::vector<Table1D> t1;
+    std::vector<Table2D> t2;
+    std::vector<Table3D> t3;
+};
+
+struct Coefficient {
+    std::vector<CoefficientTerm> terms;
+    bool empty() const { return terms.empty(); }
+    double evaluate(const CoefficientInputs& in, const CoefficientTables& tables, TableHint* hints) const;
+    bool uses(CoefficientVariable::Kind kind) const;
+};
+
+// Reads the terms of one coefficient element (<drag>, <roll>, …) into `out`; hints are reserved in `ctx`
+// and numbered from `next_hint`, which is advanced.
+Coefficient read_coefficient(const XmlNode& node, BuildContext& ctx, CoefficientTables& tables,
+                             std::uint32_t& next_hint);
+
+} // namespace kestrel

@@ -1,0 +1,8 @@
+#include "components/aero/aerodynamics.h"
+#include "components/registry.h"
+
+namespace kestrel {
+
+void register_builtin_components(Registry& registry) { register_aerodynamics(registry); }
+
+} // namespace kestrel

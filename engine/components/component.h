@@ -1,0 +1,80 @@
+// A component: one XML element that makes forces or holds state. It reads its parameters once, at load,
+// declares the states, table hints and signals it owns, and then computes its force and moment in body
+// axes about the body reference point from a read-only view of the flight. Components are immutable
+// after load; everything that changes lives in the simulation's arrays, so one vehicle may be flown
+// by many simulations on many threads.
+#pragma once
+
+#include "atmosphere/us1976.h"
+#include "math/rotation.h"
+#include "math/table.h"
+
+#include <cstdint>
+#include <string>
+
+namespace kestrel {
+
+// The flight as every component sees it at one evaluation (one RK4 stage).
+struct FlightView {
+    double time = 0.0;
+    Vec3 vel_bas = Vec3::Zero();     // velocity of the body reference point relative to the Earth, body axes
+    Vec3 vel_air_bas = Vec3::Zero(); // ... relative to the air (wind removed)
+    Vec3 omg_bas = Vec3::Zero();     // body angular velocity relative to inertial space
+    Vec3 omg_rel_bas = Vec3::Zero(); // ... relative to the Earth (and so to the air mass)
+    Mat3 ecef2bas = Mat3::Identity();
+    double height = 0.0;             // geometric height above the ellipsoid [m]
+    AirState air{};
+    double airspeed = 0.0;           // true airspeed [m/s]
+    double mach = 0.0;
+    double dynamic_pressure = 0.0;   // [Pa]
+    const double* signals = nullptr; // every signal, by SignalId
+};
+
+// What a component owns in the simulation's arrays, for one evaluation.
+struct ComponentIo {
+    const double* x = nullptr;  // its continuous states
+    double* xdot = nullptr;     // their derivatives, to be written
+    TableHint* hints = nullptr; // its table interval hints
+    double* signals = nullptr;  // the signal array: a component writes only the signals it declared
+};
+
+struct ForceMoment {
+    Vec3 for_bas = Vec3::Zero(); // [N]
+    Vec3 mom_bas = Vec3::Zero(); // [N·m] about the body reference point
+};
+
+// Which total a component's force adds to (each total is a signal family, e.g. aero/force-x).
+enum class ForceGroup { aerodynamic, other };
+
+class Component {
+public:
+    virtual ~Component() = default;
+    virtual void evaluate(const FlightView& flight, const ComponentIo& io, ForceMoment& out) const = 0;
+    // Writes the component's continuous states at the start of a run (zero unless overridden).
+    virtual void initial_state(double* x) const
+    {
+        for (std::uint32_t i = 0; i < state_count; ++i)
+            x[i] = 0.0;
+    }
+
+    const std::string& name() const { return name_; }
+    const std::string& kind() const { return kind_; }
+    ForceGroup group() const { return group_; }
+
+    // Offsets into the simulation's arrays, set by the builder.
+    std::uint32_t state_offset = 0, state_count = 0;
+    std::uint32_t hint_offset = 0, hint_count = 0;
+
+protected:
+    Component(std::string kind, std::string name, ForceGroup group)
+        : name_(std::move(name)), kind_(std::move(kind)), group_(group)
+    {
+    }
+
+private:
+    std::string name_;
+    std::string kind_;
+    ForceGroup group_;
+};
+
+} // namespace kestrel

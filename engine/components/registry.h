@@ -1,0 +1,64 @@
+// The registry of component factories, keyed by XML element name. It is an object, not a global:
+// register_builtin_components() fills one, and an embedding program may add its own kinds to its own.
+#pragma once
+
+#include "components/component.h"
+#include "sim/signal_catalog.h"
+#include "xml/document.h"
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace kestrel {
+
+// What a factory may declare while it builds its component.
+class BuildContext {
+public:
+    explicit BuildContext(SignalCatalog& signals) : signals_(signals) {}
+
+    // A signal the component writes each evaluation; errors are reported at `where`.
+    SignalId add_output(const XmlNode& where, const std::string& name, const Dimension& dim, std::string description);
+    // A signal the component reads: it must already exist (core signals, the aircraft's inputs, or the
+    // outputs of components declared above this one).
+    SignalId read_signal(const XmlNode& where, const std::string& name) const;
+    const SignalCatalog& signals() const { return signals_; }
+
+    // Reserves continuous states (named for health messages) and table hints. A component reaches its
+    // own through ComponentIo, which starts at its first; the builder records the offsets.
+    std::uint32_t add_states(const std::vector<std::string>& names);
+    std::uint32_t add_hints(std::uint32_t count);
+
+    std::uint32_t state_count() const { return static_cast<std::uint32_t>(state_names_.size()); }
+    std::uint32_t hint_count() const { return hints_; }
+    const std::vector<std::string>& state_names() const { return state_names_; }
+
+private:
+    SignalCatalog& signals_;
+    std::vector<std::string> state_names_;
+    std::uint32_t hints_ = 0;
+};
+
+using ComponentFactory = std::function<std::unique_ptr<Component>(const XmlNode&, BuildContext&)>;
+
+class Registry {
+public:
+    void add(const std::string& element, ComponentFactory factory, std::string summary);
+    const ComponentFactory* find(const std::string& element) const;
+    std::vector<std::string> names() const;
+    const std::string& summary(const std::string& element) const;
+
+private:
+    struct Entry {
+        ComponentFactory factory;
+        std::string summary;
+    };
+    std::map<std::string, Entry> entries_;
+};
+
+// Fills `registry` with every component kind the engine ships.
+void register_builtin_components(Registry& registry);
+
+} // namespace kestrel

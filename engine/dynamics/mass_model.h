@@ -1,0 +1,26 @@
+// The generalized 6×6 mass matrix of eq. 2.24 about the body reference point O, factorised once per
+// change of mass (not per RK4 stage).
+#pragma once
+
+#include "components/mass/mass_properties.h"
+
+#include <Eigen/Cholesky>
+
+namespace kestrel {
+
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+
+struct MassModel {
+    double mass = 0.0;
+    Vec3 first_moment_bas = Vec3::Zero(); // S = m·r_CM (eq. 2.10)
+    Vec3 cm_bas = Vec3::Zero();
+    Mat3 inertia_o = Mat3::Zero();        // about O, by Steiner's theorem
+    Mat6 matrix = Mat6::Zero();           // eq. 2.24
+    Eigen::LLT<Mat6> factor;              // M is symmetric positive definite
+
+    explicit MassModel(const MassProperties& p);
+    MassModel() = default;
+};
+
+} // namespace kestrel

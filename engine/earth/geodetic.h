@@ -1,0 +1,33 @@
+// Geodetic <-> ECEF position conversion and the local NED frame (section 1.4.2).
+#pragma once
+
+#include <Eigen/Core>
+
+#include "earth/planet.h"
+
+namespace kestrel {
+
+struct Geodetic {
+    double lat;   // geodetic latitude [rad], positive north
+    double lon;   // longitude [rad], positive east, in (-pi, pi]
+    double h;     // height above the ellipsoid along its normal [m]
+};
+
+// Geodetic position -> ECEF position [m] (eq. 1.5-1.9). Works for a sphere (f = 0) too.
+Eigen::Vector3d geodetic_to_ecef(const Planet& planet, const Geodetic& g);
+
+// ECEF position [m] -> geodetic position, Zhu's closed form (eq. 1.10-1.26), longitude by
+// atan2(y, x) (errata, eq. 1.27: the printed arctan(y/x) loses the quadrant).
+// - Sphere (f = 0): direct spherical formula (the closed form divides by e^2 = 0 there).
+// - On the polar axis (r = 0): latitude is exactly +-90 deg, longitude 0.
+// - Deep inside the planet (within about e^2 a = 43 km of the centre for WGS-84, where the closed
+//   form breaks down) the result is only an approximation, but always finite; the centre itself
+//   gives lat = 0, lon = 0, h = -a.
+// Round trip with geodetic_to_ecef() is exact to 1e-6 m from -10 km to 1000 km at every latitude.
+Geodetic ecef_to_geodetic(const Planet& planet, const Eigen::Vector3d& r_ecef);
+
+// PASSIVE rotation from ECEF to local NED at geodetic (lat, lon) [rad]:
+// v_ned = ecef2ned(lat, lon) * v_ecef. Its transpose turns NED components into ECEF ones.
+Eigen::Matrix3d ecef2ned(double lat, double lon);
+
+} // namespace kestrel

@@ -1,0 +1,100 @@
+#include "script/csv_writer.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <system_error>
+
+namespace kestrel {
+
+CsvWriter::~CsvWriter() { close(); }
+
+std::filesystem::path CsvWriter::partial_path(const std::filesystem::path& final_path)
+{
+    auto p = final_path;
+    p.replace_extension(".partial.csv");
+    return p;
+}
+
+void CsvWriter::open(const std::filesystem::path& final_path, const std::vector<std::string>& header)
+{
+    final_ = final_path;
+    partial_ = partial_path(final_path);
+    std::error_code ec;
+    if (!final_.parent_path().empty())
+        std::filesystem::create_directories(final_.parent_path(), ec);
+    if (ec)
+        throw std::runtime_error(final_.parent_path().string() + ": error: cannot create folder: " + ec.message());
+    // An earlier run's complete file must not survive next to this run's partial one.
+    std::filesystem::remove(final_, ec);
+    file_ = std::fopen(partial_.string().c_str(), "wb");
+    if (!file_)
+        throw std::runtime_error(partial_.string() + ": error: cannot write: " + std::strerror(errno));
+    buffer_.assign(1 << 16, '\0');
+    pos_ = buffer_.data();
+    end_ = buffer_.data() + buffer_.size();
+    for (std::size_t i = 0; i < header.size(); ++i) {
+        if (end_ - pos_ < static_cast<std::ptrdiff_t>(header[i].size() + 2))
+            flush();
+        if (i)
+            *pos_++ = ',';
+        std::memcpy(pos_, header[i].data(), header[i].size());
+        pos_ += header[i].size();
+    }
+    *pos_++ = '\n';
+}
+
+char* CsvWriter::write_number(char* first, char* last, double v)
+{
+    if (!std::isfinite(v)) {
+        const char* text = std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
+        const auto n = std::strlen(text);
+        std::memcpy(first, text, n);
+        return first + n;
+    }
+    return std::to_chars(first, last, v).ptr;
+}
+
+void CsvWriter::flush()
+{
+    if (!file_)
+        return;
+    const auto n = static_cast<std::size_t>(pos_ - buffer_.data());
+    if (n && std::fwrite(buffer_.data(), 1, n, file_) != n)
+        throw std::runtime_error(partial_.string() + ": error: write failed: " + std::strerror(errno));
+    pos_ = buffer_.data();
+}
+
+void CsvWriter::close()
+{
+    if (file_) {
+        std::fclose(file_);
+        file_ = nullptr;
+    }
+}
+
+void CsvWriter::commit()
+{
+    flush();
+    if (std::fflush(file_) != 0)
+        throw std::runtime_error(partial_.string() + ": error: write failed: " + std::strerror(errno));
+    close();
+    std::error_code ec;
+    std::filesystem::rename(partial_, final_, ec);
+    if (ec)
+        throw std::runtime_error(final_.string() + ": error: cannot rename the finished output: " + ec.message());
+}
+
+std::filesystem::path CsvWriter::abandon()
+{
+    try {
+        flush();
+    } catch (const std::runtime_error&) {
+        // Keep what reached the disk; the caller reports the run's own failure.
+    }
+    close();
+    return partial_;
+}
+
+} // namespace kestrel

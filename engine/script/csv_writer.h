@@ -1,0 +1,64 @@
+// Writes CSV rows with std::to_chars into a buffer: the shortest text that reads back to the same
+// double, no locale, no allocation per row. The file is written as NAME.partial.csv and renamed to
+// NAME.csv only when the run succeeds, so a failed run never leaves a file that looks complete.
+#pragma once
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace kestrel {
+
+class CsvWriter {
+public:
+    CsvWriter() = default;
+    CsvWriter(const CsvWriter&) = delete;
+    CsvWriter& operator=(const CsvWriter&) = delete;
+    ~CsvWriter();
+
+    // Opens `final_path` (as its .partial.csv) and writes the header; throws std::runtime_error.
+    void open(const std::filesystem::path& final_path, const std::vector<std::string>& header);
+
+    void value(double v)
+    {
+        if (end_ - pos_ < max_value_chars)
+            flush();
+        if (!first_in_row_)
+            *pos_++ = ',';
+        first_in_row_ = false;
+        pos_ = write_number(pos_, end_, v);
+    }
+    void end_row()
+    {
+        *pos_++ = '\n';
+        first_in_row_ = true;
+        ++rows_;
+    }
+
+    // Flushes and renames the partial file to its final name.
+    void commit();
+    // Flushes and leaves the partial file where it is; returns its path.
+    std::filesystem::path abandon();
+
+    const std::filesystem::path& final_path() const { return final_; }
+    std::size_t rows() const { return rows_; }
+
+    static std::filesystem::path partial_path(const std::filesystem::path& final_path);
+
+private:
+    static constexpr std::ptrdiff_t max_value_chars = 40;
+    static char* write_number(char* first, char* last, double v);
+    void flush();
+    void close();
+
+    std::FILE* file_ = nullptr;
+    std::filesystem::path final_, partial_;
+    std::vector<char> buffer_;
+    char* pos_ = nullptr;
+    char* end_ = nullptr;
+    bool first_in_row_ = true;
+    std::size_t rows_ = 0;
+};
+
+} // namespace kestrel

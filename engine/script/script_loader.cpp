@@ -1,0 +1,216 @@
+#include "components/registry.h"
+#include "script/scenario.h"
+#include "script/world_reader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace kestrel {
+namespace {
+
+std::uint64_t whole_steps(const XmlNode& where, const char* what, double duration, double step)
+{
+    const double n = duration / step;
+    const double rounded = std::round(n);
+    if (std::abs(n - rounded) > 1e-6 * std::max(1.0, rounded))
+        where.fail(std::string(what) + " (" + std::to_string(duration) + " s) is not a whole number of steps of " +
+                   std::to_string(step) + " s");
+    return static_cast<std::uint64_t>(rounded);
+}
+
+InitialConditions read_initial(const XmlNode& node)
+{
+    InitialConditions ic;
+    ic.position.lat = node.optional_child_quantity("latitude", dim::angle).value_or(0.0);
+    ic.position.lon = node.optional_child_quantity("longitude", dim::angle).value_or(0.0);
+    ic.position.h = node.optional_child_quantity("height", dim::length).value_or(0.0);
+    if (std::abs(ic.position.lat) > std::numbers::pi / 2 + 1e-12)
+        node.required_child("latitude").fail("latitude must lie within ±90°");
+
+    if (auto att = node.child("attitude")) {
+        const auto unit = att->attribute("unit");
+        const char* u = unit ? unit->c_str() : nullptr;
+        ic.attitude.roll = att->optional_child_quantity("roll", dim::angle, u).value_or(0.0);
+        ic.attitude.pitch = att->optional_child_quantity("pitch", dim::angle, u).value_or(0.0);
+        ic.attitude.yaw = att->optional_child_quantity("yaw", dim::angle, u).value_or(0.0);
+    }
+
+    const auto velocity = node.child("velocity");
+    const auto airspeed = node.child("true_airspeed");
+    if (velocity && airspeed)
+        node.fail("give either <velocity> (relative to the Earth, NED) or <true_airspeed>, not both");
+    if (velocity) {
+        velocity->choice_attribute("frame", {"ned"}, "ned");
+        ic.vel_ned = velocity->vector3(dim::velocity);
+    }
+    if (airspeed) {
+        ic.velocity_kind = InitialConditions::VelocityKind::airspeed;
+        ic.true_airspeed = airspeed->quantity(dim::velocity);
+        if (ic.true_airspeed < 0.0)
+            airspeed->fail("true airspeed must not be negative");
+        ic.heading = node.optional_child_quantity("heading", dim::angle);
+    } else if (node.child("heading")) {
+        node.required_child("heading").fail("<heading> goes with <true_airspeed>");
+    }
+
+    if (auto rates = node.child("rates")) {
+        ic.rates_inertial = rates->choice_attribute("frame", {"inertial", "earth"}, nullptr) == "inertial";
+        ic.rates_bas = rates->vector3(dim::angular_velocity);
+    }
+    return ic;
+}
+
+SignalId resolve(const XmlNode& where, const Vehicle& vehicle, const std::string& name)
+{
+    const auto id = vehicle.signals.find(name);
+    if (!id)
+        where.fail(unknown_signal_message(vehicle.signals, name));
+    return *id;
+}
+
+EventSpec read_event(const XmlNode& node, const Vehicle& vehicle)
+{
+    EventSpec e;
+    e.name = node.attribute("name").value_or("event at line " + std::to_string(node.line()));
+    e.time = node.attribute_quantity("time", dim::time);
+    for (const auto& a : node.all_children()) {
+        EventAction act;
+        const std::string kind(a.name());
+        if (kind != "set" && kind != "ramp")
+            a.fail("unknown action <" + kind + ">; expected <set> or <ramp>");
+        const std::string signal = a.required_attribute("signal");
+        act.signal = resolve(a, vehicle, signal);
+        const SignalInfo& info = vehicle.signals.info(act.signal);
+        if (info.access != SignalAccess::input)
+            a.fail("signal '" + signal + "' is computed by the engine and cannot be set; inputs are declared in the"
+                                         " aircraft's <inputs>");
+        if (kind == "set") {
+            act.kind = EventAction::Kind::set;
+            act.value = a.attribute_quantity("value", info.dim);
+        } else {
+            act.kind = EventAction::Kind::ramp;
+            act.value = a.attribute_quantity("to", info.dim);
+            act.duration = a.attribute_quantity("duration", dim::time);
+            if (!(act.duration > 0.0))
+                a.fail("a ramp's duration must be positive");
+        }
+        e.actions.push_back(act);
+    }
+    if (e.actions.empty())
+        node.fail("an <event> needs at least one action (<set> or <ramp>)");
+    return e;
+}
+
+OutputSpec read_output(const XmlNode& node, const Vehicle& vehicle, double step)
+{
+    OutputSpec out;
+    out.line = node.line();
+    out.file = node.required_attribute("file");
+    const std::filesystem::path file(out.file);
+    if (file.empty() || file.is_absolute() ||
+        std::any_of(file.begin(), file.end(), [](const auto& part) { return part == ".."; }))
+        node.fail("output file '" + out.file + "' must be a relative path inside the output folder (no '..')");
+    if (file.extension() != ".csv")
+        node.fail("output file '" + out.file + "' must end in .csv");
+
+    double period = step;
+    if (node.attribute("rate") && node.attribute("period"))
+        node.fail("give either rate or period, not both");
+    if (node.attribute("rate")) {
+        const double rate = node.attribute_quantity("rate", dim::frequency);
+        if (!(rate > 0.0))
+            node.fail("rate must be positive");
+        period = 1.0 / rate;
+    } else if (node.attribute("period")) {
+        period = node.attribute_quantity("period", dim::time);
+    }
+    if (!(period > 0.0))
+        node.fail("the output period must be positive");
+    out.every_steps = whole_steps(node, "the output period", period, step);
+    if (out.every_steps == 0)
+        node.fail("the output period is shorter than the step");
+
+    for (const auto& c : node.children("column")) {
+        OutputColumn col;
+        const std::string name = c.required_attribute("signal");
+        col.signal = resolve(c, vehicle, name);
+        const SignalInfo& info = vehicle.signals.info(col.signal);
+        const auto unit = c.attribute("unit");
+        col.unit = Unit{1.0, 0.0, info.dim};
+        if (unit) {
+            std::string why;
+            const auto u = parse_unit(*unit, &why);
+            if (!u)
+                c.fail(why);
+            if (!(u->dim == info.dim))
+                c.fail("unit '" + *unit + "' is a unit of " + describe(u->dim) + " but signal '" + name + "' is a " +
+                       describe(info.dim));
+            col.unit = *u;
+        }
+        col.header = c.attribute("header").value_or(unit ? name + " [" + *unit + "]" : name);
+        if (col.header.find_first_of(",\"\r\n") != std::string::npos)
+            c.fail("header '" + col.header + "' may not contain a comma, a quote or a line break");
+        out.columns.push_back(std::move(col));
+    }
+    if (out.columns.empty())
+        node.fail("an <output> needs at least one <column signal=\"…\"/>");
+    return out;
+}
+
+} // namespace
+
+Scenario load_scenario(const std::filesystem::path& path, const Registry& registry)
+{
+    XmlDocument doc(path);
+    XmlNode root = doc.root("script");
+    Scenario s;
+    s.file = path;
+    s.name = root.attribute("name").value_or(path.stem().string());
+    if (auto d = root.child("description"))
+        d->accept_subtree();
+
+    const auto aircraft = root.required_child("aircraft");
+    const std::filesystem::path aircraft_file =
+        std::filesystem::weakly_canonical(path.parent_path() / aircraft.required_attribute("file"));
+    if (!std::filesystem::exists(aircraft_file))
+        aircraft.fail("aircraft file '" + aircraft_file.string() + "' does not exist (paths are relative to the script)");
+    s.notes.push_back("aircraft: " + aircraft_file.string());
+    s.vehicle = load_vehicle(aircraft_file, registry);
+
+    s.environment.planet = read_planet(root.child("planet"));
+    s.environment.atmosphere = read_atmosphere(root.child("atmosphere"));
+    s.environment.wind = read_wind(root.child("wind"));
+    s.initial = read_initial(root.required_child("initial"));
+
+    const auto run = root.required_child("run");
+    s.step = run.attribute_quantity("step", dim::time);
+    if (!(s.step > 0.0))
+        run.fail("step must be positive, got " + run.required_attribute("step"));
+    s.start_time = run.attribute("start") ? run.attribute_quantity("start", dim::time) : 0.0;
+    const double end = run.attribute_quantity("end", dim::time);
+    if (!(end > s.start_time))
+        run.fail("end (" + run.required_attribute("end") + ") must come after the start");
+    s.step_count = whole_steps(run, "the run from start to end", end - s.start_time, s.step);
+
+    for (const auto& e : root.children("event"))
+        s.events.push_back(read_event(e, *s.vehicle));
+    std::stable_sort(s.events.begin(), s.events.end(), [](auto& a, auto& b) { return a.time < b.time; });
+    for (const auto& o : root.children("output")) {
+        s.outputs.push_back(read_output(o, *s.vehicle, s.step));
+        for (std::size_t i = 0; i + 1 < s.outputs.size(); ++i)
+            if (s.outputs[i].file == s.outputs.back().file)
+                o.fail("two outputs write '" + s.outputs.back().file + "'");
+    }
+    doc.check_all_used();
+    return s;
+}
+
+Scenario load_scenario(const std::filesystem::path& path)
+{
+    Registry registry;
+    register_builtin_components(registry);
+    return load_scenario(path, registry);
+}
+
+} // namespace kestrel

@@ -1,0 +1,74 @@
+#include "sim/core_signals.h"
+
+namespace kestrel {
+
+CoreSignals declare_core_signals(SignalCatalog& c)
+{
+    auto add = [&](const char* name, const Dimension& d, const char* description) {
+        return c.add({name, d, SignalAccess::computed, 0.0, description});
+    };
+    CoreSignals s{};
+    s.time = add("time", dim::time, "simulated time since the start");
+    s.lat = add("position/latitude", dim::angle, "geodetic latitude");
+    s.lon = add("position/longitude", dim::angle, "longitude");
+    s.height = add("position/height", dim::length, "geometric height above the ellipsoid (or sphere)");
+    s.u = add("velocity/u", dim::velocity, "velocity relative to the Earth along body x");
+    s.v = add("velocity/v", dim::velocity, "velocity relative to the Earth along body y");
+    s.w = add("velocity/w", dim::velocity, "velocity relative to the Earth along body z");
+    s.p = add("rates/p", dim::angular_velocity, "roll rate relative to the Earth, body axes");
+    s.q = add("rates/q", dim::angular_velocity, "pitch rate relative to the Earth, body axes");
+    s.r = add("rates/r", dim::angular_velocity, "yaw rate relative to the Earth, body axes");
+    s.p_inertial = add("rates/inertial-p", dim::angular_velocity, "roll rate relative to inertial space, body axes");
+    s.q_inertial = add("rates/inertial-q", dim::angular_velocity, "pitch rate relative to inertial space, body axes");
+    s.r_inertial = add("rates/inertial-r", dim::angular_velocity, "yaw rate relative to inertial space, body axes");
+    s.temperature = add("atmosphere/temperature", dim::temperature, "static air temperature");
+    s.pressure = add("atmosphere/pressure", dim::pressure, "static air pressure");
+    s.density = add("atmosphere/density", dim::density, "air density");
+    s.speed_of_sound = add("atmosphere/speed-of-sound", dim::velocity, "speed of sound");
+    s.dynamic_viscosity = add("atmosphere/dynamic-viscosity", dim::dynamic_viscosity, "dynamic viscosity");
+    s.kinematic_viscosity = add("atmosphere/kinematic-viscosity", dim::kinematic_viscosity, "kinematic viscosity");
+    s.true_airspeed = add("velocity/true-airspeed", dim::velocity, "speed relative to the air");
+    s.mach = add("velocity/mach", dim::none, "Mach number");
+    s.dynamic_pressure = add("aero/dynamic-pressure", dim::pressure, "dynamic pressure ½ρV²");
+    s.gravity = add("gravity/magnitude", dim::acceleration,
+                    "magnitude of gravitation (central or J2) at the centre of mass, without the centrifugal term");
+    const char* axes = "xyz";
+    const char* moments = "lmn";
+    for (int i = 0; i < 3; ++i) {
+        s.aero_force[i] = add((std::string("aero/force-") + axes[i]).c_str(), dim::force,
+                              "total aerodynamic force, body axes");
+        s.aero_moment[i] = add((std::string("aero/moment-") + moments[i]).c_str(), dim::moment,
+                               "total aerodynamic moment about the centre of mass, body axes");
+    }
+    s.mass = add("mass/total", dim::mass, "total mass");
+
+    for (int i = 0; i < 3; ++i) {
+        const auto id = add((std::string("position/eci-") + axes[i]).c_str(), dim::length,
+                            "position in the Earth-centred inertial frame (coincides with ECEF at time 0)");
+        if (i == 0)
+            s.first_derived = id;
+        s.eci[i] = id;
+    }
+    for (int i = 0; i < 3; ++i)
+        s.ecef[i] = add((std::string("position/ecef-") + axes[i]).c_str(), dim::length, "position in ECEF (WGS-84)");
+    for (int i = 0; i < 3; ++i)
+        s.vel_eci[i] = add((std::string("velocity/eci-") + axes[i]).c_str(), dim::velocity,
+                           "velocity relative to inertial space, ECI axes");
+    const char* ned[3] = {"north", "east", "down"};
+    for (int i = 0; i < 3; ++i)
+        s.vel_ned[i] = add((std::string("velocity/") + ned[i]).c_str(), dim::velocity,
+                           "velocity relative to the Earth, local NED axes");
+    s.roll = add("attitude/roll", dim::angle, "Euler roll angle Φ from local NED");
+    s.pitch = add("attitude/pitch", dim::angle, "Euler pitch angle Θ from local NED");
+    s.yaw = add("attitude/yaw", dim::angle, "Euler yaw angle Ψ (true heading) from local NED");
+    s.climb_rate = add("velocity/climb-rate", dim::velocity, "rate of change of the height above the ellipsoid");
+    s.alpha = add("aero/alpha", dim::angle, "angle of attack atan2(w, u) of the air-relative velocity");
+    s.beta = add("aero/beta", dim::angle, "sideslip angle asin(v / V) of the air-relative velocity");
+    for (int i = 0; i < 3; ++i)
+        s.wind_ned[i] = add((std::string("atmosphere/wind-") + ned[i]).c_str(), dim::velocity,
+                            "wind velocity (air relative to the Earth), local NED axes");
+    s.last_derived = s.wind_ned[2];
+    return s;
+}
+
+} // namespace kestrel

@@ -1,0 +1,33 @@
+// The signals every simulation has, whatever its vehicle: time, position, velocity, attitude, rates,
+// gravity, air data and force totals. Their SI units are given by dimension; see `kestrel signals`.
+#pragma once
+
+#include "sim/signal_catalog.h"
+
+namespace kestrel {
+
+struct CoreSignals {
+    SignalId time;
+    // Written at every evaluation: what the dynamics needs anyway.
+    SignalId lat, lon, height;
+    SignalId u, v, w;                   // velocity relative to the Earth, body axes
+    SignalId p, q, r;                   // body rates relative to the Earth
+    SignalId p_inertial, q_inertial, r_inertial;
+    SignalId temperature, pressure, density, speed_of_sound, dynamic_viscosity, kinematic_viscosity;
+    SignalId true_airspeed, mach, dynamic_pressure;
+    SignalId gravity;                   // magnitude of gravitation at the centre of mass
+    SignalId aero_force[3], aero_moment[3]; // aerodynamic totals, body axes, moment about the centre of mass
+    SignalId mass;
+    // Derived on demand, before outputs and events read them.
+    SignalId eci[3], ecef[3], vel_eci[3], vel_ned[3];
+    SignalId roll, pitch, yaw;
+    SignalId climb_rate;
+    SignalId alpha, beta;
+    SignalId wind_ned[3];
+    SignalId first_derived;             // every signal from this id up to last_derived is derived
+    SignalId last_derived;
+};
+
+CoreSignals declare_core_signals(SignalCatalog& catalog);
+
+} // namespace kestrel

@@ -1,0 +1,287 @@
+#include "sim/simulation.h"
+
+#include "components/aero/air_angles.h"
+#include "earth/gravity.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace kestrel {
+
+Simulation::Simulation(std::shared_ptr<const Vehicle> vehicle, Environment environment, double step)
+    : vehicle_(std::move(vehicle)), env_(std::move(environment)), mass_(vehicle_->mass), dt_(step)
+{
+    if (!(dt_ > 0.0) || !std::isfinite(dt_))
+        throw std::invalid_argument("the step must be positive and finite");
+    const std::size_t n = rigid::count + vehicle_->component_states;
+    for (auto* v : {&x_, &k1_, &k2_, &k3_, &k4_, &stage_})
+        v->assign(n, 0.0);
+    signals_.assign(vehicle_->signals.size(), 0.0);
+    hints_.assign(vehicle_->component_hints + 3, 0);
+    for (SignalId id = 0; id < vehicle_->signals.size(); ++id)
+        if (vehicle_->signals.info(id).access == SignalAccess::input)
+            inputs_.push_back(id);
+}
+
+std::string Simulation::state_name(std::size_t i) const
+{
+    static const char* const names[rigid::count] = {
+        "position/ecef-x", "position/ecef-y", "position/ecef-z", "attitude/quaternion-e0", "attitude/quaternion-ex",
+        "attitude/quaternion-ey", "attitude/quaternion-ez", "velocity/u", "velocity/v", "velocity/w",
+        "rates/inertial-p", "rates/inertial-q", "rates/inertial-r"};
+    if (i < rigid::count)
+        return names[i];
+    return vehicle_->component_state_names.at(i - rigid::count);
+}
+
+void Simulation::reset(const InitialConditions& ic, double start_time)
+{
+    start_time_ = start_time;
+    steps_ = 0;
+    status_ = SimStatus::ok;
+    failure_.clear();
+    for (SignalId id : inputs_)
+        signals_[id] = vehicle_->signals.info(id).initial;
+    std::fill(hints_.begin(), hints_.end(), 0);
+
+    const Planet& planet = env_.planet;
+    const Vec3 r_ecef = geodetic_to_ecef(planet, ic.position);
+    const Mat3 ned2bas = euler_to_dcm(ic.attitude);
+    const Mat3 ecef2ned_m = ecef2ned(ic.position.lat, ic.position.lon);
+    const Mat3 ecef2bas = ned2bas * ecef2ned_m;
+
+    Vec3 vel_ned = ic.vel_ned;
+    if (ic.velocity_kind == InitialConditions::VelocityKind::airspeed) {
+        const double heading = ic.heading.value_or(ic.attitude.yaw);
+        const Vec3 air_ned(ic.true_airspeed * std::cos(heading), ic.true_airspeed * std::sin(heading), 0.0);
+        vel_ned = air_ned + env_.wind.wind_ned(ic.position.h, &hints_[vehicle_->component_hints]);
+    }
+    const Vec3 omg_earth_bas = ecef2bas.col(2) * planet.omega;
+    const Vec3 omg_bas = ic.rates_inertial ? ic.rates_bas : Vec3(ic.rates_bas + omg_earth_bas);
+
+    x_.assign(x_.size(), 0.0);
+    Eigen::Map<Vec3> pos(&x_[rigid::pos]), vel(&x_[rigid::vel]), omg(&x_[rigid::omg]);
+    Eigen::Map<Quat> att(&x_[rigid::att]);
+    pos = r_ecef;
+    att = dcm_to_quat(ecef2bas);
+    vel = ned2bas * vel_ned;
+    omg = omg_bas;
+    for (const auto& c : vehicle_->components)
+        c->initial_state(&x_[rigid::count + c->state_offset]);
+    signals_[vehicle_->core.mass] = mass_.mass;
+    k1_valid_ = false;
+    ensure_evaluated();
+}
+
+void Simulation::set_input(SignalId id, double value)
+{
+    if (vehicle_->signals.info(id).access != SignalAccess::input)
+        throw std::invalid_argument("signal '" + vehicle_->signals.info(id).name + "' is not an input");
+    if (signals_[id] != value) {
+        signals_[id] = value;
+        k1_valid_ = false;
+    }
+}
+
+void Simulation::ensure_evaluated()
+{
+    if (k1_valid_)
+        return;
+    evaluate(x_.data(), k1_.data(), time());
+    k1_valid_ = true;
+    derived_valid_ = false;
+}
+
+void Simulation::evaluate(const double* x, double* xdot, double t)
+{
+    const Planet& planet = env_.planet;
+    const CoreSignals& cs = vehicle_->core;
+    double* sig = signals_.data();
+
+    const Eigen::Map<const Vec3> r_ecef(x + rigid::pos);
+    const Eigen::Map<const Quat> att(x + rigid::att);
+    const Eigen::Map<const Vec3> vel_bas(x + rigid::vel);
+    const Eigen::Map<const Vec3> omg_bas(x + rigid::omg);
+
+    const Mat3 ecef2bas = quat_to_dcm(att);
+    const Geodetic geo = ecef_to_geodetic(planet, r_ecef);
+    const AirState air = env_.atmosphere.at_geometric_height(geo.h);
+
+    const Vec3 omg_earth_ecef(0.0, 0.0, planet.omega);
+    const Vec3 omg_earth_bas = ecef2bas.col(2) * planet.omega;
+    const Vec3 omg_rel_bas = omg_bas - omg_earth_bas;
+
+    FlightView view;
+    view.time = t;
+    view.vel_bas = vel_bas;
+    view.vel_air_bas = vel_bas;
+    if (!env_.wind.calm()) {
+        const Vec3 wind_ned = env_.wind.wind_ned(geo.h, &hints_[vehicle_->component_hints]);
+        view.vel_air_bas -= ecef2bas * (ecef2ned(geo.lat, geo.lon).transpose() * wind_ned);
+    }
+    view.omg_bas = omg_bas;
+    view.omg_rel_bas = omg_rel_bas;
+    view.ecef2bas = ecef2bas;
+    view.height = geo.h;
+    view.air = air;
+    view.airspeed = view.vel_air_bas.norm();
+    view.mach = view.airspeed / air.speed_of_sound;
+    view.dynamic_pressure = 0.5 * air.density * view.airspeed * view.airspeed;
+    view.signals = sig;
+
+    sig[cs.time] = t;
+    sig[cs.lat] = geo.lat;
+    sig[cs.lon] = geo.lon;
+    sig[cs.height] = geo.h;
+    for (int i = 0; i < 3; ++i) {
+        sig[(&cs.u)[i]] = vel_bas[i];
+        sig[(&cs.p)[i]] = omg_rel_bas[i];
+        sig[(&cs.p_inertial)[i]] = omg_bas[i];
+    }
+    sig[cs.temperature] = air.temperature;
+    sig[cs.pressure] = air.pressure;
+    sig[cs.density] = air.density;
+    sig[cs.speed_of_sound] = air.speed_of_sound;
+    sig[cs.dynamic_viscosity] = air.dynamic_viscosity;
+    sig[cs.kinematic_viscosity] = air.kinematic_viscosity;
+    sig[cs.true_airspeed] = view.airspeed;
+    sig[cs.mach] = view.mach;
+    sig[cs.dynamic_pressure] = view.dynamic_pressure;
+
+    // Forces and moments about O from every component (eq. 2.3-2.4).
+    Vec3 for_bas = Vec3::Zero(), mom_bas = Vec3::Zero();
+    Vec3 aero_for_bas = Vec3::Zero(), aero_mom_bas = Vec3::Zero();
+    for (const auto& c : vehicle_->components) {
+        ComponentIo io{x + rigid::count + c->state_offset, xdot + rigid::count + c->state_offset,
+                       hints_.data() + c->hint_offset, sig};
+        ForceMoment fm;
+        c->evaluate(view, io, fm);
+        for_bas += fm.for_bas;
+        mom_bas += fm.mom_bas;
+        if (c->group() == ForceGroup::aerodynamic) {
+            aero_for_bas += fm.for_bas;
+            aero_mom_bas += fm.mom_bas;
+        }
+    }
+    const Vec3& cm_bas = mass_.cm_bas;
+    const Vec3 aero_mom_cm = aero_mom_bas - cm_bas.cross(aero_for_bas);
+    for (int i = 0; i < 3; ++i) {
+        sig[cs.aero_force[i]] = aero_for_bas[i];
+        sig[cs.aero_moment[i]] = aero_mom_cm[i];
+    }
+
+    // Gravitation acts at the centre of mass, so it is evaluated there; its moment about O is S × g.
+    const Vec3 r_cm_ecef = r_ecef + ecef2bas.transpose() * cm_bas;
+    const Vec3 grav_ecef = gravitation_ecef(planet, r_cm_ecef);
+    const Vec3 grav_bas = ecef2bas * grav_ecef;
+    sig[cs.gravity] = grav_ecef.norm();
+    const Vec3& s_bas = mass_.first_moment_bas;
+    for_bas += mass_.mass * grav_bas;
+    mom_bas += s_bas.cross(grav_bas);
+
+    // Inertial acceleration of O is V̇ + (Ω + ω_e) × V + ω_e × (ω_e × r): the body-frame derivative of
+    // the Earth-relative velocity plus the transport, Coriolis and centrifugal terms.
+    const Vec3 cent_bas = ecef2bas * omg_earth_ecef.cross(omg_earth_ecef.cross(Vec3(r_ecef)));
+    const Vec3 acc_frame_bas = (omg_bas + omg_earth_bas).cross(vel_bas) + cent_bas;
+
+    // Eq. 2.21-2.25 with those terms: M ṡ = R.
+    Vec6 rhs;
+    rhs.head<3>() = for_bas - mass_.mass * acc_frame_bas - omg_bas.cross(omg_bas.cross(s_bas));
+    rhs.tail<3>() = mom_bas - omg_bas.cross(mass_.inertia_o * omg_bas) - s_bas.cross(acc_frame_bas);
+    const Vec6 sdot = mass_.factor.solve(rhs);
+
+    // Eq. 2.26 (erratum): position rate in ECEF; eq. 2.28 with rates relative to ECEF.
+    Eigen::Map<Vec3> pos_dot(xdot + rigid::pos), vel_dot(xdot + rigid::vel), omg_dot(xdot + rigid::omg);
+    Eigen::Map<Quat> att_dot(xdot + rigid::att);
+    pos_dot = ecef2bas.transpose() * vel_bas;
+    att_dot = quat_rate(att, omg_rel_bas);
+    vel_dot = sdot.head<3>();
+    omg_dot = sdot.tail<3>();
+}
+
+bool Simulation::step()
+{
+    if (status_ != SimStatus::ok)
+        return false;
+    ensure_evaluated();
+    const std::size_t n = x_.size();
+    const double t = time(), h = dt_;
+    // Eq. 2.32-2.36 over the one state vector.
+    for (std::size_t i = 0; i < n; ++i)
+        stage_[i] = x_[i] + 0.5 * h * k1_[i];
+    evaluate(stage_.data(), k2_.data(), t + 0.5 * h);
+    for (std::size_t i = 0; i < n; ++i)
+        stage_[i] = x_[i] + 0.5 * h * k2_[i];
+    evaluate(stage_.data(), k3_.data(), t + 0.5 * h);
+    for (std::size_t i = 0; i < n; ++i)
+        stage_[i] = x_[i] + h * k3_[i];
+    evaluate(stage_.data(), k4_.data(), t + h);
+    for (std::size_t i = 0; i < n; ++i)
+        stage_[i] = x_[i] + h / 6.0 * (k1_[i] + 2.0 * k2_[i] + 2.0 * k3_[i] + k4_[i]);
+
+    // The quaternion's norm drifts by the integration error only; project it back each step.
+    Eigen::Map<Quat> att(&stage_[rigid::att]);
+    att /= att.norm();
+
+    if (!check_finite(stage_))
+        return false;
+    x_.swap(stage_);
+    ++steps_;
+    k1_valid_ = false;
+    ensure_evaluated();
+    return true;
+}
+
+bool Simulation::check_finite(const std::vector<double>& x)
+{
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        if (!std::isfinite(x[i])) {
+            status_ = SimStatus::non_finite;
+            failure_ = "state '" + state_name(i) + "' became non-finite in the step from t = " +
+                       std::to_string(time()) + " s";
+            return false;
+        }
+    }
+    return true;
+}
+
+void Simulation::refresh_derived()
+{
+    if (derived_valid_)
+        return;
+    const CoreSignals& cs = vehicle_->core;
+    double* sig = signals_.data();
+    const Planet& planet = env_.planet;
+    const Vec3 r_ecef = Eigen::Map<const Vec3>(&x_[rigid::pos]);
+    const Mat3 ecef2bas = quat_to_dcm(Eigen::Map<const Quat>(&x_[rigid::att]));
+    const Vec3 vel_bas = Eigen::Map<const Vec3>(&x_[rigid::vel]);
+    const Mat3 ecef2ned_m = ecef2ned(sig[cs.lat], sig[cs.lon]);
+
+    const Vec3 vel_ecef = ecef2bas.transpose() * vel_bas;
+    const Vec3 vel_ned = ecef2ned_m * vel_ecef;
+    const EulerAngles euler = dcm_to_euler(ecef2bas * ecef2ned_m.transpose());
+    // ECI coincides with ECEF at time 0 and the Earth has turned by ω·t since.
+    const Mat3 eci2ecef = rotation_z(planet.omega * sig[cs.time]);
+    const Vec3 r_eci = eci2ecef.transpose() * r_ecef;
+    const Vec3 vel_eci = eci2ecef.transpose() * (vel_ecef + Vec3(0.0, 0.0, planet.omega).cross(r_ecef));
+    const Vec3 wind_ned = env_.wind.calm() ? Vec3::Zero() : env_.wind.wind_ned(sig[cs.height], &hints_[vehicle_->component_hints]);
+    const Vec3 vel_air_bas = vel_bas - ecef2bas * (ecef2ned_m.transpose() * wind_ned);
+    const AirAngles angles = air_angles(vel_air_bas);
+
+    for (int i = 0; i < 3; ++i) {
+        sig[cs.eci[i]] = r_eci[i];
+        sig[cs.ecef[i]] = r_ecef[i];
+        sig[cs.vel_eci[i]] = vel_eci[i];
+        sig[cs.vel_ned[i]] = vel_ned[i];
+        sig[cs.wind_ned[i]] = wind_ned[i];
+    }
+    sig[cs.roll] = euler.roll;
+    sig[cs.pitch] = euler.pitch;
+    sig[cs.yaw] = euler.yaw;
+    sig[cs.climb_rate] = -vel_ned.z();
+    sig[cs.alpha] = angle_of_attack(angles);
+    sig[cs.beta] = sideslip_angle(angles);
+    derived_valid_ = true;
+}
+
+} // namespace kestrel

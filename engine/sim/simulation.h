@@ -1,0 +1,95 @@
+// A simulation: one vehicle (shared, read-only) flown in one environment, with all that changes while
+// flying in arrays of its own, sized once at construction: no allocation happens in a step.
+//
+// Formulation (see README, "Equations of motion"): the state is the ECEF position of the body
+// reference point O, the attitude quaternion ECEF→body, the velocity of O relative to the Earth in
+// body axes and the body angular velocity relative to inertial space in body axes. The translational
+// and rotational equations of eq. 2.19-2.20 get the frame terms of a rotating Earth (Coriolis and
+// centrifugal) and are solved with the factorised mass matrix of eq. 2.24; position and attitude follow
+// eq. 2.26 (with the erratum: ṙ_ECEF = T_BAS→ECEF·V) and eq. 2.28 with the body rates relative to ECEF.
+#pragma once
+
+#include "dynamics/mass_model.h"
+#include "sim/environment.h"
+#include "sim/initial_conditions.h"
+#include "sim/vehicle.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace kestrel {
+
+// Layout of the rigid-body part of the state vector.
+namespace rigid {
+inline constexpr std::size_t pos = 0;  // r_ecef [m]
+inline constexpr std::size_t att = 3;  // att_ecef2bas quaternion [e0 ex ey ez]
+inline constexpr std::size_t vel = 7;  // vel_bas, relative to the Earth [m/s]
+inline constexpr std::size_t omg = 10; // omg_bas, relative to inertial space [rad/s]
+inline constexpr std::size_t count = 13;
+} // namespace rigid
+
+enum class SimStatus { ok, non_finite };
+
+class Simulation {
+public:
+    Simulation(std::shared_ptr<const Vehicle> vehicle, Environment environment, double step);
+
+    // Puts the vehicle at its initial state at `start_time` and evaluates it there.
+    void reset(const InitialConditions& ic, double start_time = 0.0);
+
+    // One RK4 step (eq. 2.32-2.36) of every continuous state. Returns false, and keeps the state from
+    // before the step, once a state has gone non-finite; failure() then says which and when.
+    bool step();
+
+    double time() const { return start_time_ + static_cast<double>(steps_) * dt_; }
+    double step_size() const { return dt_; }
+    std::uint64_t steps() const { return steps_; }
+    SimStatus status() const { return status_; }
+    const std::string& failure() const { return failure_; }
+
+    // Signal values at the current time. Derived signals (Euler angles, ECI, NED velocity, …) are
+    // computed on the first read after a step.
+    double signal(SignalId id)
+    {
+        if (!k1_valid_)
+            ensure_evaluated();
+        if (id >= vehicle_->core.first_derived && id <= vehicle_->core.last_derived)
+            refresh_derived();
+        return signals_[id];
+    }
+    // Sets an input signal; the current state is evaluated again before the next read or step.
+    void set_input(SignalId id, double value);
+
+    const Vehicle& vehicle() const { return *vehicle_; }
+    const Environment& environment() const { return env_; }
+    const std::vector<double>& state() const { return x_; }
+    const MassModel& mass_model() const { return mass_; }
+    // Name of state i, for messages.
+    std::string state_name(std::size_t i) const;
+
+    void refresh_derived();
+
+private:
+    void evaluate(const double* x, double* xdot, double t);
+    void ensure_evaluated();
+    bool check_finite(const std::vector<double>& x);
+
+    std::shared_ptr<const Vehicle> vehicle_;
+    Environment env_;
+    MassModel mass_;
+    double dt_;
+    double start_time_ = 0.0;
+    std::uint64_t steps_ = 0;
+    SimStatus status_ = SimStatus::ok;
+    std::string failure_;
+
+    std::vector<double> x_, k1_, k2_, k3_, k4_, stage_;
+    std::vector<double> signals_;
+    std::vector<TableHint> hints_; // components' first, then the wind's three
+    std::vector<SignalId> inputs_;
+    bool k1_valid_ = false;
+    bool derived_valid_ = false;
+};
+
+} // namespace kestrel

@@ -1,0 +1,82 @@
+#include "sim/vehicle.h"
+
+namespace kestrel {
+namespace {
+
+void read_inputs(const XmlNode& node, SignalCatalog& signals)
+{
+    for (const auto& s : node.children("signal")) {
+        const std::string name = s.required_attribute("name");
+        const auto unit_text = s.attribute("unit").value_or("");
+        std::string why;
+        const auto u = parse_unit(unit_text, &why);
+        if (!u)
+            s.fail(why);
+        double initial = 0.0;
+        if (s.attribute("initial"))
+            initial = s.attribute_quantity("initial", u->dim, unit_text.empty() ? nullptr : unit_text.c_str());
+        try {
+            signals.add({name, u->dim, SignalAccess::input, initial, s.attribute("description").value_or("")});
+        } catch (const std::invalid_argument& e) {
+            s.fail(e.what());
+        }
+    }
+}
+
+} // namespace
+
+std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, const Registry& registry)
+{
+    XmlDocument doc(path);
+    XmlNode root = doc.root("aircraft");
+    auto vehicle = std::make_shared<Vehicle>();
+    vehicle->file = path;
+    vehicle->name = root.attribute("name").value_or(path.stem().string());
+    vehicle->core = declare_core_signals(vehicle->signals);
+
+    if (auto d = root.child("description"))
+        d->accept_subtree();
+    vehicle->mass = read_mass_properties(root.required_child("mass"));
+    if (auto inputs = root.child("inputs"))
+        read_inputs(*inputs, vehicle->signals);
+
+    const auto components = root.child("components");
+    BuildContext ctx(vehicle->signals);
+    if (components) {
+        for (const auto& node : components->all_children()) {
+            const std::string kind(node.name());
+            const auto* factory = registry.find(kind);
+            if (!factory) {
+                std::string known;
+                for (const auto& n : registry.names())
+                    known += (known.empty() ? "<" : ", <") + n + ">";
+                node.fail("unknown component <" + kind + ">; known components: " + known);
+            }
+            const auto states_before = ctx.state_count();
+            const auto hints_before = ctx.hint_count();
+            auto component = (*factory)(node, ctx);
+            component->state_offset = states_before;
+            component->state_count = ctx.state_count() - states_before;
+            component->hint_offset = hints_before;
+            component->hint_count = ctx.hint_count() - hints_before;
+            for (const auto& other : vehicle->components)
+                if (other->name() == component->name())
+                    node.fail("a component named '" + component->name() + "' already exists; give each a unique name");
+            vehicle->components.push_back(std::move(component));
+        }
+    }
+    vehicle->component_state_names = ctx.state_names();
+    vehicle->component_states = ctx.state_count();
+    vehicle->component_hints = ctx.hint_count();
+    doc.check_all_used();
+    return vehicle;
+}
+
+std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path)
+{
+    Registry registry;
+    register_builtin_components(registry);
+    return load_vehicle(path, registry);
+}
+
+} // namespace kestrel

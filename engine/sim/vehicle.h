@@ -1,0 +1,35 @@
+// A vehicle as loaded from XML: immutable, shared read-only by any number of simulations.
+#pragma once
+
+#include "components/mass/mass_properties.h"
+#include "components/registry.h"
+#include "sim/core_signals.h"
+#include "sim/signal_catalog.h"
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace kestrel {
+
+class Vehicle {
+public:
+    std::string name;
+    std::filesystem::path file;
+    MassProperties mass;
+    SignalCatalog signals;
+    CoreSignals core{};
+    std::vector<std::unique_ptr<Component>> components;
+    std::vector<std::string> component_state_names; // in the order of the state vector after the rigid body
+    std::uint32_t component_states = 0;
+    std::uint32_t component_hints = 0;
+};
+
+// Loads an aircraft file. Throws LoadError naming file, line and element for any bad input.
+std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, const Registry& registry);
+
+// The same with the built-in components.
+std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path);
+
+} // namespace kestrel

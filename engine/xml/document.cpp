@@ -1,0 +1,324 @@
+#include "xml/document.h"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace kestrel {
+namespace {
+
+std::string tag_of(const tinyxml2::XMLElement* el)
+{
+    std::string tag = "<" + std::string(el->Name());
+    if (const char* name = el->Attribute("name"))
+        tag += " name=\"" + std::string(name) + "\"";
+    return tag + ">";
+}
+
+std::string_view trim(std::string_view s)
+{
+    const auto first = s.find_first_not_of(" \t\r\n");
+    if (first == std::string_view::npos)
+        return {};
+    const auto last = s.find_last_not_of(" \t\r\n");
+    return s.substr(first, last - first + 1);
+}
+
+std::string join(const std::set<std::string, std::less<>>& names)
+{
+    std::string out;
+    for (const auto& n : names)
+        out += (out.empty() ? "<" : ", <") + n + ">";
+    return out;
+}
+
+} // namespace
+
+std::optional<double> parse_number(std::string_view text)
+{
+    text = trim(text);
+    if (text.empty())
+        return std::nullopt;
+    if (text.front() == '+')
+        text.remove_prefix(1);
+    double value = 0.0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
+        return std::nullopt;
+    return value;
+}
+
+XmlDocument::XmlDocument(const std::filesystem::path& path) : path_(path), file_(path.string())
+{
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+        throw LoadError(file_, 0, "", "cannot open file: " +
+                                          std::string(std::filesystem::exists(path, ec) ? "not a regular file"
+                                                                                         : "no such file"));
+    const auto size = std::filesystem::file_size(path, ec);
+    if (ec)
+        throw LoadError(file_, 0, "", "cannot read file size: " + ec.message());
+    if (size > max_xml_file_bytes)
+        throw LoadError(file_, 0, "", "file is " + std::to_string(size) + " bytes, more than the limit of " +
+                                          std::to_string(max_xml_file_bytes) + " bytes for an XML file");
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    if (!in.good() && !in.eof())
+        throw LoadError(file_, 0, "", "cannot read file");
+    const std::string content = buffer.str();
+    if (doc_.Parse(content.data(), content.size()) != tinyxml2::XML_SUCCESS)
+        throw LoadError(file_, doc_.ErrorLineNum(), "",
+                        std::string("malformed XML: ") + tinyxml2::XMLDocument::ErrorIDToName(doc_.ErrorID()));
+}
+
+XmlNode XmlDocument::root(const char* expected_root)
+{
+    const tinyxml2::XMLElement* el = doc_.RootElement();
+    if (!el)
+        throw LoadError(file_, 1, "", std::string("no root element; expected <") + expected_root + ">");
+    if (std::string_view(el->Name()) != expected_root)
+        throw LoadError(file_, el->GetLineNum(), tag_of(el),
+                        std::string("root element must be <") + expected_root + ">");
+    XmlNode node(this, el, tag_of(el));
+    return node;
+}
+
+void XmlDocument::check_all_used() const
+{
+    if (const auto* el = doc_.RootElement())
+        check_element(el, "");
+}
+
+void XmlDocument::check_element(const tinyxml2::XMLElement* el, const std::string& parent_path) const
+{
+    const std::string path = parent_path.empty() ? tag_of(el) : parent_path + "/" + tag_of(el);
+    const auto it = seen_.find(el);
+    if (it == seen_.end() || !it->second.used) {
+        const auto* parent = el->Parent() ? el->Parent()->ToElement() : nullptr;
+        std::string expected;
+        if (parent) {
+            const auto pit = seen_.find(parent);
+            if (pit != seen_.end() && !pit->second.asked_children.empty())
+                expected = "; expected one of " + join(pit->second.asked_children);
+        }
+        throw LoadError(file_, el->GetLineNum(), parent_path.empty() ? tag_of(el) : parent_path,
+                        "unknown element <" + std::string(el->Name()) + ">" + expected);
+    }
+    for (const auto* attr = el->FirstAttribute(); attr; attr = attr->Next()) {
+        if (!it->second.asked_attributes.count(attr->Name())) {
+            std::string expected = it->second.asked_attributes.empty()
+                                       ? "; this element takes no attributes"
+                                       : "; expected one of";
+            for (const auto& a : it->second.asked_attributes)
+                expected += " " + a;
+            throw LoadError(file_, el->GetLineNum(), path, "unknown attribute '" + std::string(attr->Name()) + "'" +
+                                                               expected);
+        }
+    }
+    for (const auto* c = el->FirstChildElement(); c; c = c->NextSiblingElement())
+        check_element(c, path);
+}
+
+XmlNode::XmlNode(XmlDocument* doc, const tinyxml2::XMLElement* el, std::string path)
+    : doc_(doc), el_(el), path_(std::move(path))
+{
+    mark_used();
+}
+
+void XmlNode::mark_used() const
+{
+    auto& seen = doc_->seen_[el_];
+    seen.used = true;
+    // `name` is part of how messages refer to an element, so it is always a known attribute.
+    seen.asked_attributes.insert("name");
+}
+
+void XmlNode::fail(const std::string& message) const { throw LoadError(file(), line(), path_, message); }
+
+std::optional<XmlNode> XmlNode::child(const char* name) const
+{
+    doc_->seen_[el_].asked_children.insert(name);
+    const auto* c = el_->FirstChildElement(name);
+    if (!c)
+        return std::nullopt;
+    if (c->NextSiblingElement(name))
+        XmlNode(doc_, c->NextSiblingElement(name), path_ + "/" + tag_of(c))
+            .fail("<" + std::string(name) + "> may appear only once here");
+    return XmlNode(doc_, c, path_ + "/" + tag_of(c));
+}
+
+XmlNode XmlNode::required_child(const char* name) const
+{
+    auto c = child(name);
+    if (!c)
+        fail("missing required element <" + std::string(name) + ">");
+    return *c;
+}
+
+std::vector<XmlNode> XmlNode::children(const char* name) const
+{
+    doc_->seen_[el_].asked_children.insert(name);
+    std::vector<XmlNode> out;
+    for (const auto* c = el_->FirstChildElement(name); c; c = c->NextSiblingElement(name))
+        out.emplace_back(doc_, c, path_ + "/" + tag_of(c));
+    return out;
+}
+
+std::vector<XmlNode> XmlNode::all_children() const
+{
+    std::vector<XmlNode> out;
+    for (const auto* c = el_->FirstChildElement(); c; c = c->NextSiblingElement())
+        out.emplace_back(doc_, c, path_ + "/" + tag_of(c));
+    return out;
+}
+
+void XmlNode::accept_subtree() const
+{
+    for (const auto* c = el_->FirstChildElement(); c; c = c->NextSiblingElement()) {
+        XmlNode node(doc_, c, path_ + "/" + tag_of(c));
+        for (const auto* a = c->FirstAttribute(); a; a = a->Next())
+            doc_->seen_[c].asked_attributes.insert(a->Name());
+        node.accept_subtree();
+    }
+}
+
+std::optional<std::string> XmlNode::attribute(const char* name) const
+{
+    doc_->seen_[el_].asked_attributes.insert(name);
+    if (const char* v = el_->Attribute(name))
+        return std::string(v);
+    return std::nullopt;
+}
+
+std::string XmlNode::required_attribute(const char* name) const
+{
+    auto v = attribute(name);
+    if (!v)
+        fail(std::string("missing required attribute '") + name + "'");
+    return *v;
+}
+
+std::string XmlNode::choice_attribute(const char* name, const std::vector<std::string>& choices,
+                                      const char* fallback) const
+{
+    auto v = attribute(name);
+    if (!v) {
+        if (!fallback)
+            fail(std::string("missing required attribute '") + name + "'");
+        return fallback;
+    }
+    for (const auto& c : choices)
+        if (*v == c)
+            return *v;
+    std::string list;
+    for (const auto& c : choices)
+        list += (list.empty() ? "'" : ", '") + c + "'";
+    fail(std::string("attribute '") + name + "' is '" + *v + "'; expected one of " + list);
+}
+
+std::string XmlNode::text() const
+{
+    const char* t = el_->GetText();
+    return t ? std::string(trim(t)) : std::string();
+}
+
+std::string XmlNode::raw_text() const
+{
+    const char* t = el_->GetText();
+    return t ? std::string(t) : std::string();
+}
+
+Unit XmlNode::unit(const Dimension& expected, const char* default_unit) const
+{
+    const auto written = attribute("unit");
+    const std::string name = written ? *written : (default_unit ? default_unit : "");
+    if (name.empty() && expected == dim::none)
+        return Unit{1.0, 0.0, dim::none};
+    if (name.empty())
+        fail("missing unit: add unit=\"…\" with a unit of " + describe(expected));
+    std::string why;
+    const auto u = parse_unit(name, &why);
+    if (!u)
+        fail(why);
+    if (!(u->dim == expected))
+        fail("unit '" + name + "' is a unit of " + describe(u->dim) + "; expected a unit of " + describe(expected));
+    return *u;
+}
+
+double XmlNode::quantity(const Dimension& expected, const char* default_unit) const
+{
+    const Unit u = unit(expected, default_unit);
+    const std::string t = text();
+    const auto v = parse_number(t);
+    if (!v)
+        fail(t.empty() ? "missing value: expected a number" : "'" + t + "' is not a number");
+    return *v * u.scale + u.offset;
+}
+
+double XmlNode::child_quantity(const char* name, const Dimension& expected, const char* default_unit) const
+{
+    return required_child(name).quantity(expected, default_unit);
+}
+
+std::optional<double> XmlNode::optional_child_quantity(const char* name, const Dimension& expected,
+                                                       const char* default_unit) const
+{
+    if (auto c = child(name))
+        return c->quantity(expected, default_unit);
+    return std::nullopt;
+}
+
+std::vector<double> XmlNode::quantities(const Dimension& expected, const char* default_unit, std::size_t count) const
+{
+    const Unit u = unit(expected, default_unit);
+    const std::string t = text();
+    std::vector<double> out;
+    std::size_t pos = 0;
+    while (pos < t.size()) {
+        const auto start = t.find_first_not_of(" \t\r\n,", pos);
+        if (start == std::string::npos)
+            break;
+        auto stop = t.find_first_of(" \t\r\n,", start);
+        if (stop == std::string::npos)
+            stop = t.size();
+        const std::string_view word(t.data() + start, stop - start);
+        const auto v = parse_number(word);
+        if (!v)
+            fail("'" + std::string(word) + "' is not a number");
+        out.push_back(*v * u.scale + u.offset);
+        pos = stop;
+    }
+    if (count > 0 && out.size() != count)
+        fail("expected " + std::to_string(count) + " numbers, got " + std::to_string(out.size()));
+    return out;
+}
+
+Eigen::Vector3d XmlNode::vector3(const Dimension& expected, const char* default_unit) const
+{
+    const auto v = quantities(expected, default_unit, 3);
+    return {v[0], v[1], v[2]};
+}
+
+double XmlNode::attribute_quantity(const char* name, const Dimension& expected, const char* default_unit) const
+{
+    const std::string text = required_attribute(name);
+    std::string why;
+    auto q = parse_quantity(text, &why);
+    if (!q)
+        fail(std::string("attribute '") + name + "': " + why);
+    // A bare number takes the default unit.
+    if (q->dim == dim::none && !(expected == dim::none)) {
+        if (!default_unit)
+            fail(std::string("attribute '") + name + "' = '" + text + "' needs a unit of " + describe(expected));
+        const auto u = parse_unit(default_unit);
+        q = Quantity{*parse_number(text) * u->scale + u->offset, u->dim};
+    }
+    if (!(q->dim == expected))
+        fail(std::string("attribute '") + name + "' = '" + text + "' is a " + describe(q->dim) + "; expected a " +
+             describe(expected));
+    return q->value_si;
+}
+
+} // namespace kestrel

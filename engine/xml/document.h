@@ -1,0 +1,119 @@
+// A strict XML reader over tinyxml2: every element and attribute that a loader does not ask for is an
+// error at the end of the load, and every error names the file, the line and the element.
+#pragma once
+
+#include "xml/error.h"
+#include "xml/units.h"
+
+#include <tinyxml2.h>
+
+#include <Eigen/Core>
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace kestrel {
+
+class XmlNode;
+
+// Limits that keep a hostile or mistaken file from costing unbounded time or memory.
+inline constexpr std::uintmax_t max_xml_file_bytes = 64u * 1024u * 1024u;
+
+class XmlDocument {
+public:
+    // Reads and parses `path`; throws LoadError for a missing, oversized or malformed file.
+    explicit XmlDocument(const std::filesystem::path& path);
+    XmlDocument(const XmlDocument&) = delete;
+    XmlDocument& operator=(const XmlDocument&) = delete;
+
+    // The root element, which must be named `expected_root`.
+    XmlNode root(const char* expected_root);
+
+    // Throws LoadError for the first element or attribute nobody asked for.
+    void check_all_used() const;
+
+    const std::string& file() const { return file_; }
+    const std::filesystem::path& path() const { return path_; }
+
+private:
+    friend class XmlNode;
+    struct Seen {
+        bool used = false;
+        std::set<std::string, std::less<>> asked_children;
+        std::set<std::string, std::less<>> asked_attributes;
+    };
+    void check_element(const tinyxml2::XMLElement* el, const std::string& parent_path) const;
+
+    std::filesystem::path path_;
+    std::string file_;
+    tinyxml2::XMLDocument doc_;
+    mutable std::map<const tinyxml2::XMLElement*, Seen> seen_;
+};
+
+class XmlNode {
+public:
+    XmlNode(XmlDocument* doc, const tinyxml2::XMLElement* el, std::string path);
+
+    std::string_view name() const { return el_->Name(); }
+    int line() const { return el_->GetLineNum(); }
+    const std::string& file() const { return doc_->file(); }
+    const std::filesystem::path& document_path() const { return doc_->path(); }
+    // "<aerodynamics name="body">/<drag>": what error messages call this element.
+    const std::string& path() const { return path_; }
+
+    [[noreturn]] void fail(const std::string& message) const;
+
+    // Children. Asking marks the name as known here, so an unknown sibling can list what was expected.
+    std::optional<XmlNode> child(const char* name) const;
+    XmlNode required_child(const char* name) const;
+    std::vector<XmlNode> children(const char* name) const;
+    // Every child element, each marked used: for containers whose children are dispatched by name.
+    std::vector<XmlNode> all_children() const;
+    // Marks the whole subtree as used (for free-text elements such as <description>).
+    void accept_subtree() const;
+
+    // Attributes.
+    std::optional<std::string> attribute(const char* name) const;
+    std::string required_attribute(const char* name) const;
+    // One of `choices`; else an error listing them. `fallback` when absent (nullptr: required).
+    std::string choice_attribute(const char* name, const std::vector<std::string>& choices,
+                                 const char* fallback) const;
+
+    // Text content, trimmed; raw_text() keeps the leading line breaks (for line numbers inside it).
+    std::string text() const;
+    std::string raw_text() const;
+
+    // The text as one number in SI: `unit="…"` on this element (or `default_unit` when absent) must
+    // have dimension `expected`.
+    double quantity(const Dimension& expected, const char* default_unit = nullptr) const;
+    // A child element's quantity (required / optional).
+    double child_quantity(const char* name, const Dimension& expected, const char* default_unit = nullptr) const;
+    std::optional<double> optional_child_quantity(const char* name, const Dimension& expected,
+                                                  const char* default_unit = nullptr) const;
+    // Whitespace-separated numbers in SI; `count` > 0 requires exactly that many.
+    std::vector<double> quantities(const Dimension& expected, const char* default_unit = nullptr,
+                                   std::size_t count = 0) const;
+    Eigen::Vector3d vector3(const Dimension& expected, const char* default_unit = nullptr) const;
+    // An attribute holding "55 kt" or "3" (then in `default_unit`, or SI when none).
+    double attribute_quantity(const char* name, const Dimension& expected, const char* default_unit = nullptr) const;
+
+    // The unit named by this element's `unit` attribute (or `default_unit`), checked against `expected`.
+    Unit unit(const Dimension& expected, const char* default_unit) const;
+
+private:
+    void mark_used() const;
+    XmlDocument* doc_;
+    const tinyxml2::XMLElement* el_;
+    std::string path_;
+};
+
+// Parses one number written in full ("1e-3", "-2.5"); nullopt for anything else.
+std::optional<double> parse_number(std::string_view text);
+
+} // namespace kestrel

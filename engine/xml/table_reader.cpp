@@ -1,0 +1,110 @@
+#include "xml/table_reader.h"
+
+#include <stdexcept>
+
+namespace kestrel {
+namespace {
+
+// Splits the values text into non-empty lines, each with the line number it has in the file.
+std::vector<std::pair<int, std::string>> value_lines(const XmlNode& values)
+{
+    std::vector<std::pair<int, std::string>> lines;
+    const std::string text = values.raw_text();
+    int line = values.line();
+    std::size_t start = 0;
+    while (start <= text.size()) {
+        auto end = text.find('\n', start);
+        if (end == std::string::npos)
+            end = text.size();
+        const std::string row = text.substr(start, end - start);
+        if (row.find_first_not_of(" \t\r,") != std::string::npos)
+            lines.emplace_back(line, row);
+        ++line;
+        start = end + 1;
+    }
+    return lines;
+}
+
+} // namespace
+
+LoadedTable read_table(const XmlNode& table,
+                       const std::function<Dimension(const XmlNode& axis, const std::string& of)>& axis_dimension,
+                       const Dimension& value_dimension, const char* value_default_unit)
+{
+    const auto axis_nodes = table.children("breakpoints");
+    if (axis_nodes.empty())
+        table.fail("a <table> needs at least one <breakpoints of=\"…\"> element");
+    if (axis_nodes.size() > 3)
+        table.fail("a <table> has at most three <breakpoints> axes, got " + std::to_string(axis_nodes.size()));
+
+    std::vector<TableAxisSpec> axes;
+    std::vector<std::vector<double>> points;
+    for (const auto& node : axis_nodes) {
+        const std::string of = node.required_attribute("of");
+        const Dimension d = axis_dimension(node, of);
+        auto p = node.quantities(d, nullptr);
+        if (p.empty())
+            node.fail("empty <breakpoints>: expected at least one number");
+        try {
+            // Table1D checks order and finiteness and names the offending index.
+            Table1D check(p, std::vector<double>(p.size(), 0.0));
+        } catch (const std::invalid_argument& e) {
+            node.fail(e.what());
+        }
+        axes.push_back({of, node.line()});
+        points.push_back(std::move(p));
+    }
+
+    const XmlNode values = table.required_child("values");
+    const Unit u = values.unit(value_dimension, value_default_unit);
+    const std::size_t columns = points.back().size();
+    std::size_t rows = 1;
+    for (std::size_t i = 0; i + 1 < points.size(); ++i)
+        rows *= points[i].size();
+
+    const auto lines = value_lines(values);
+    if (lines.empty())
+        values.fail("empty table: expected " + std::to_string(rows * columns) + " values");
+    if (lines.size() != rows)
+        values.fail("expected " + std::to_string(rows) + " rows of values (one per breakpoint" +
+                    std::string(points.size() == 3 ? " pair of the first two axes" : " of the first axis") + "), got " +
+                    std::to_string(lines.size()));
+    std::vector<double> data;
+    data.reserve(rows * columns);
+    for (const auto& [line, row] : lines) {
+        std::size_t count = 0, pos = 0;
+        while (true) {
+            const auto s = row.find_first_not_of(" \t\r,", pos);
+            if (s == std::string::npos)
+                break;
+            auto e = row.find_first_of(" \t\r,", s);
+            if (e == std::string::npos)
+                e = row.size();
+            const auto v = parse_number(std::string_view(row).substr(s, e - s));
+            if (!v)
+                throw LoadError(values.file(), line, values.path(), "'" + row.substr(s, e - s) + "' is not a number");
+            data.push_back(*v * u.scale + u.offset);
+            ++count;
+            pos = e;
+        }
+        if (count != columns)
+            throw LoadError(values.file(), line, values.path(),
+                            "ragged table: this row has " + std::to_string(count) + " values, expected " +
+                                std::to_string(columns) + " (one per breakpoint of '" + axes.back().of + "')");
+    }
+
+    LoadedTable out{axes, Table1D({0.0}, {0.0})};
+    try {
+        if (points.size() == 1)
+            out.table = Table1D(points[0], data);
+        else if (points.size() == 2)
+            out.table = Table2D(points[0], points[1], data);
+        else
+            out.table = Table3D(points[0], points[1], points[2], data);
+    } catch (const std::invalid_argument& e) {
+        values.fail(e.what());
+    }
+    return out;
+}
+
+} // namespace kestrel

@@ -1,0 +1,10 @@
+// The kestrel subcommands. Each takes the arguments after its name and returns the exit code:
+// 0 success, 1 a load error or a broken tolerance, 2 a usage error, 3 a run that failed.
+#pragma once
+
+#include <string>
+#include <vector>
+
+int command_run(const std::vector<std::string>& args);
+int command_signals(const std::vector<std::string>& args);
+int command_compare(const std::vector<std::string>& args);

@@ -1,0 +1,89 @@
+// kestrel run: load a script, fly it, write its outputs and print a one-screen summary.
+#include "commands.h"
+
+#include "script/runner.h"
+#include "xml/error.h"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <numbers>
+
+namespace {
+
+constexpr double ft = 0.3048;
+constexpr double deg = std::numbers::pi / 180.0;
+
+void summary(const kestrel::Scenario& s, kestrel::Simulation& sim, const kestrel::RunResult& r)
+{
+    const auto& c = sim.vehicle().core;
+    const double rtf = r.wall_seconds > 0.0 ? r.simulated_time / r.wall_seconds : 0.0;
+    std::printf("script     %s\n           %s\n", s.file.string().c_str(), s.name.c_str());
+    std::printf("vehicle    %s (%s)\n", sim.vehicle().name.c_str(), sim.vehicle().file.string().c_str());
+    std::printf("run        %.3f s simulated in %llu RK4 steps of %g s\n", r.simulated_time,
+                static_cast<unsigned long long>(r.steps), s.step);
+    std::printf("wall time  %.4f s, %.0f times real time\n", r.wall_seconds, rtf);
+    std::printf("final      t = %.3f s  lat %.6f deg  lon %.6f deg  height %.2f ft (%.2f m)\n", sim.time(),
+                sim.signal(c.lat) / deg, sim.signal(c.lon) / deg, sim.signal(c.height) / ft, sim.signal(c.height));
+    std::printf("           velocity NED %.3f %.3f %.3f ft/s  airspeed %.2f kt  Mach %.4f\n", sim.signal(c.vel_ned[0]) / ft,
+                sim.signal(c.vel_ned[1]) / ft, sim.signal(c.vel_ned[2]) / ft, sim.signal(c.true_airspeed) * 3600.0 / 1852.0,
+                sim.signal(c.mach));
+    std::printf("           attitude roll %.3f pitch %.3f yaw %.3f deg\n", sim.signal(c.roll) / deg,
+                sim.signal(c.pitch) / deg, sim.signal(c.yaw) / deg);
+    for (std::size_t i = 0; i < r.outputs.size(); ++i)
+        std::printf("%s %s\n", i == 0 ? "outputs   " : "          ", r.outputs[i].string().c_str());
+}
+
+} // namespace
+
+int command_run(const std::vector<std::string>& args)
+{
+    std::string script;
+    std::filesystem::path out_dir = "out";
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        if (args[i] == "--out" && i + 1 < args.size())
+            out_dir = args[++i];
+        else if (args[i] == "--help") {
+            std::cout << "usage: kestrel run [SCRIPT] [--out DIR]\n";
+            return 0;
+        } else if (!args[i].empty() && args[i][0] == '-') {
+            std::cerr << "kestrel run: unknown option '" << args[i] << "'\n";
+            return 2;
+        } else if (script.empty())
+            script = args[i];
+        else {
+            std::cerr << "kestrel run: more than one script given\n";
+            return 2;
+        }
+    }
+    if (script.empty())
+        script = KESTREL_DEFAULT_SCRIPT;
+
+    std::optional<kestrel::Scenario> scenario;
+    try {
+        scenario = kestrel::load_scenario(script);
+    } catch (const kestrel::LoadError& e) {
+        std::cerr << e.what() << "\n";
+        return 1;
+    }
+    for (const auto& note : scenario->notes)
+        std::cerr << note << "\n";
+
+    kestrel::Simulation sim(scenario->vehicle, scenario->environment, scenario->step);
+    kestrel::RunResult result;
+    try {
+        result = kestrel::run_scenario(*scenario, sim, out_dir, &std::cerr);
+    } catch (const std::runtime_error& e) {
+        std::cerr << e.what() << "\n";
+        return 3;
+    }
+    if (!result.ok) {
+        std::cerr << scenario->file.string() << ": error: the run stopped at t = " << sim.time()
+                  << " s: " << result.failure << "\n";
+        for (const auto& p : result.outputs)
+            std::cerr << "  incomplete output kept as " << p.string() << "\n";
+        return 3;
+    }
+    summary(*scenario, sim, result);
+    return 0;
+}
