@@ -10,3 +10,21 @@ target_compile_definitions(kestrel_tests PRIVATE
   KESTREL_CLI="$<TARGET_FILE:kestrel>")
 add_dependencies(kestrel_tests kestrel)
 catch_discover_tests(kestrel_tests PROPERTIES SKIP_REGULAR_EXPRESSION "KESTREL-SKIP")
+
+# End to end: each NASA check case through the command line, against sims 04 and 06.
+set(KESTREL_NASA_TITLES
+  "dropped sphere without drag" "tumbling brick without damping" "tumbling brick with damping"
+  "sphere over a non-rotating round Earth" "sphere over a rotating round Earth" "sphere over the rotating WGS-84 Earth")
+foreach(n RANGE 1 6)
+  math(EXPR i "${n} - 1")
+  list(GET KESTREL_NASA_TITLES ${i} title)
+  set(name "NASA check case ${n} (${title}) matches sims 04 and 06")
+  add_test(NAME "${name}"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/nasa_case.sh $<TARGET_FILE:kestrel> ${CMAKE_SOURCE_DIR} ${n}
+                   ${KESTREL_DEFAULT_REFERENCE_DIR})
+  set_tests_properties("${name}" PROPERTIES SKIP_REGULAR_EXPRESSION "KESTREL-SKIP")
+endforeach()
+
+add_test(NAME "kestrel run with no script flies the bundled default and writes out/"
+         COMMAND bash -c "rm -rf out && \"$<TARGET_FILE:kestrel>\" run && test -s out/atmos_06.csv"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
