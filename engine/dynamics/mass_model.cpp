@@ -12,7 +12,7 @@ MassModel::MassModel(const MassProperties& p)
     matrix.topRightCorner<3, 3>() = -s_cross;  // Ω̇ × S
     matrix.bottomLeftCorner<3, 3>() = s_cross; // S × V̇
     matrix.bottomRightCorner<3, 3>() = inertia_o;
-    factor.compute(matrix);
+    inverse = Eigen::LLT<Mat6>(matrix).solve(Mat6::Identity());
 }
 
 } // namespace kestrel

@@ -1,5 +1,5 @@
-// The generalized 6×6 mass matrix of eq. 2.24 about the body reference point O, factorised once per
-// change of mass (not per RK4 stage).
+// The generalized 6×6 mass matrix of eq. 2.24 about the body reference point O, inverted once per
+// change of mass (not per RK4 stage): eq. 2.25 is then one 6×6 product per stage.
 #pragma once
 
 #include "components/mass/mass_properties.h"
@@ -17,7 +17,7 @@ struct MassModel {
     Vec3 cm_bas = Vec3::Zero();
     Mat3 inertia_o = Mat3::Zero();        // about O, by Steiner's theorem
     Mat6 matrix = Mat6::Zero();           // eq. 2.24
-    Eigen::LLT<Mat6> factor;              // M is symmetric positive definite
+    Mat6 inverse = Mat6::Zero();          // M⁻¹, from the Cholesky factor (M is symmetric positive definite)
 
     explicit MassModel(const MassProperties& p);
     MassModel() = default;

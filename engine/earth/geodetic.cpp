@@ -29,19 +29,19 @@ double height_from_latitude(const Planet& planet, double r, double z, double lat
 
 } // namespace
 
-Geodetic ecef_to_geodetic(const Planet& planet, const Eigen::Vector3d& r_ecef)
+namespace {
+
+// Zhu's closed form (eq. 1.10-1.26) up to the height; the latitude is atan2(lat_y, lat_x), left to
+// the caller because the height alone is what every RK4 stage needs.
+double solve_geodetic(const Planet& planet, double x, double y, double z, double& lat_y, double& lat_x)
 {
-    const double x = r_ecef.x();
-    const double y = r_ecef.y();
-    const double z = r_ecef.z();
     const double r2 = x * x + y * y;
     const double r = std::sqrt(r2);                       // (eq. 1.10)
-    // atan2, not arctan(y/x) (errata, eq. 1.27); on the axis the longitude is arbitrary: pick 0.
-    const double lon = (r > 0.0) ? std::atan2(y, x) : 0.0;
 
     if (planet.sphere) {
-        const double lat = (r > 0.0 || z != 0.0) ? std::atan2(z, r) : 0.0;
-        return {lat, lon, std::hypot(r, z) - planet.a};
+        lat_y = z;
+        lat_x = r;
+        return std::hypot(r, z) - planet.a;
     }
 
     const double z2 = z * z;
@@ -53,8 +53,10 @@ Geodetic ecef_to_geodetic(const Planet& planet, const Eigen::Vector3d& r_ecef)
     // form has no real solution. Keep a margin (G <= e^2 E^2, ~60 km for WGS-84) and fall back to a
     // finite approximation there: nothing flies there, but NaN must never escape.
     if (G <= e2 * planet.E2) {
-        const double lat = (r > 0.0 || z != 0.0) ? std::atan2(z, planet.one_minus_e2 * r) : 0.0;
-        return {lat, lon, height_from_latitude(planet, r, z, lat)};
+        lat_y = z;
+        lat_x = planet.one_minus_e2 * r;
+        const double lat = (r > 0.0 || z != 0.0) ? std::atan2(lat_y, lat_x) : 0.0;
+        return height_from_latitude(planet, r, z, lat);
     }
 
     const double G2 = G * G;
@@ -72,10 +74,30 @@ Geodetic ecef_to_geodetic(const Planet& planet, const Eigen::Vector3d& r_ecef)
     const double U = std::sqrt(U0_2 + z2);                                 // (eq. 1.22)
     const double V = std::sqrt(U0_2 + planet.one_minus_e2 * z2);           // (eq. 1.23)
     const double Z0 = planet.b2_over_a * z / V;                            // (eq. 1.24)
-    const double h = U * (1.0 - planet.b2_over_a / V);                     // (eq. 1.25)
-    // atan2 keeps r = 0 (the poles) exact: +-90 deg without dividing by zero (eq. 1.26).
-    const double lat = std::atan2(z + planet.ep2 * Z0, r);
+    lat_y = z + planet.ep2 * Z0;                                           // (eq. 1.26)
+    lat_x = r;
+    return U * (1.0 - planet.b2_over_a / V);                               // (eq. 1.25)
+}
+
+} // namespace
+
+Geodetic ecef_to_geodetic(const Planet& planet, const Eigen::Vector3d& r_ecef)
+{
+    const double x = r_ecef.x(), y = r_ecef.y(), z = r_ecef.z();
+    double lat_y = 0.0, lat_x = 0.0;
+    const double h = solve_geodetic(planet, x, y, z, lat_y, lat_x);
+    // atan2 keeps r = 0 (the poles) exact: +-90 deg without dividing by zero (eq. 1.26); atan2, not
+    // arctan(y/x), for the longitude (errata, eq. 1.27); on the axis the longitude is arbitrary: 0.
+    const bool on_axis = x == 0.0 && y == 0.0;
+    const double lat = (lat_x != 0.0 || lat_y != 0.0) ? std::atan2(lat_y, lat_x) : 0.0;
+    const double lon = on_axis ? 0.0 : std::atan2(y, x);
     return {lat, lon, h};
+}
+
+double ecef_to_height(const Planet& planet, const Eigen::Vector3d& r_ecef)
+{
+    double lat_y = 0.0, lat_x = 0.0;
+    return solve_geodetic(planet, r_ecef.x(), r_ecef.y(), r_ecef.z(), lat_y, lat_x);
 }
 
 Eigen::Matrix3d ecef2ned(double lat, double lon)

@@ -28,6 +28,9 @@ Geodetic ecef_to_geodetic(const Planet& planet, const Eigen::Vector3d& r_ecef);
 
 // PASSIVE rotation from ECEF to local NED at geodetic (lat, lon) [rad]:
 // v_ned = ecef2ned(lat, lon) * v_ecef. Its transpose turns NED components into ECEF ones.
+// The height alone, as ecef_to_geodetic gives it, without the two arctangents of the angles.
+double ecef_to_height(const Planet& planet, const Eigen::Vector3d& r_ecef);
+
 Eigen::Matrix3d ecef2ned(double lat, double lon);
 
 } // namespace kestrel

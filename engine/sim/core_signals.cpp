@@ -9,8 +9,6 @@ CoreSignals declare_core_signals(SignalCatalog& c)
     };
     CoreSignals s{};
     s.time = add("time", dim::time, "simulated time since the start");
-    s.lat = add("position/latitude", dim::angle, "geodetic latitude");
-    s.lon = add("position/longitude", dim::angle, "longitude");
     s.height = add("position/height", dim::length, "geometric height above the ellipsoid (or sphere)");
     s.u = add("velocity/u", dim::velocity, "velocity relative to the Earth along body x");
     s.v = add("velocity/v", dim::velocity, "velocity relative to the Earth along body y");
@@ -42,13 +40,12 @@ CoreSignals declare_core_signals(SignalCatalog& c)
     }
     s.mass = add("mass/total", dim::mass, "total mass");
 
-    for (int i = 0; i < 3; ++i) {
-        const auto id = add((std::string("position/eci-") + axes[i]).c_str(), dim::length,
-                            "position in the Earth-centred inertial frame (coincides with ECEF at time 0)");
-        if (i == 0)
-            s.first_derived = id;
-        s.eci[i] = id;
-    }
+    s.lat = add("position/latitude", dim::angle, "geodetic latitude");
+    s.first_derived = s.lat;
+    s.lon = add("position/longitude", dim::angle, "longitude");
+    for (int i = 0; i < 3; ++i)
+        s.eci[i] = add((std::string("position/eci-") + axes[i]).c_str(), dim::length,
+                       "position in the Earth-centred inertial frame (coincides with ECEF at time 0)");
     for (int i = 0; i < 3; ++i)
         s.ecef[i] = add((std::string("position/ecef-") + axes[i]).c_str(), dim::length, "position in ECEF (WGS-84)");
     for (int i = 0; i < 3; ++i)

@@ -9,7 +9,7 @@ namespace kestrel {
 struct CoreSignals {
     SignalId time;
     // Written at every evaluation: what the dynamics needs anyway.
-    SignalId lat, lon, height;
+    SignalId height;
     SignalId u, v, w;                   // velocity relative to the Earth, body axes
     SignalId p, q, r;                   // body rates relative to the Earth
     SignalId p_inertial, q_inertial, r_inertial;
@@ -19,6 +19,7 @@ struct CoreSignals {
     SignalId aero_force[3], aero_moment[3]; // aerodynamic totals, body axes, moment about the centre of mass
     SignalId mass;
     // Derived on demand, before outputs and events read them.
+    SignalId lat, lon;
     SignalId eci[3], ecef[3], vel_eci[3], vel_ned[3];
     SignalId roll, pitch, yaw;
     SignalId climb_rate;

@@ -104,7 +104,9 @@ void Simulation::evaluate(const double* x, double* xdot, double t)
     const Eigen::Map<const Vec3> omg_bas(x + rigid::omg);
 
     const Mat3 ecef2bas = quat_to_dcm(att);
-    const Geodetic geo = ecef_to_geodetic(planet, r_ecef);
+    // Only the wind needs the local NED axes; otherwise the height is all a stage needs.
+    const bool windy = !env_.wind.calm();
+    const Geodetic geo = windy ? ecef_to_geodetic(planet, r_ecef) : Geodetic{0.0, 0.0, ecef_to_height(planet, r_ecef)};
     const AirState air = env_.atmosphere.at_geometric_height(geo.h);
 
     const Vec3 omg_earth_ecef(0.0, 0.0, planet.omega);
@@ -115,7 +117,7 @@ void Simulation::evaluate(const double* x, double* xdot, double t)
     view.time = t;
     view.vel_bas = vel_bas;
     view.vel_air_bas = vel_bas;
-    if (!env_.wind.calm()) {
+    if (windy) {
         const Vec3 wind_ned = env_.wind.wind_ned(geo.h, &hints_[vehicle_->component_hints]);
         view.vel_air_bas -= ecef2bas * (ecef2ned(geo.lat, geo.lon).transpose() * wind_ned);
     }
@@ -130,8 +132,6 @@ void Simulation::evaluate(const double* x, double* xdot, double t)
     view.signals = sig;
 
     sig[cs.time] = t;
-    sig[cs.lat] = geo.lat;
-    sig[cs.lon] = geo.lon;
     sig[cs.height] = geo.h;
     for (int i = 0; i < 3; ++i) {
         sig[(&cs.u)[i]] = vel_bas[i];
@@ -188,7 +188,7 @@ void Simulation::evaluate(const double* x, double* xdot, double t)
     Vec6 rhs;
     rhs.head<3>() = for_bas - mass_.mass * acc_frame_bas - omg_bas.cross(omg_bas.cross(s_bas));
     rhs.tail<3>() = mom_bas - omg_bas.cross(mass_.inertia_o * omg_bas) - s_bas.cross(acc_frame_bas);
-    const Vec6 sdot = mass_.factor.solve(rhs);
+    const Vec6 sdot = mass_.inverse * rhs;
 
     // Eq. 2.26 (erratum): position rate in ECEF; eq. 2.28 with rates relative to ECEF.
     Eigen::Map<Vec3> pos_dot(xdot + rigid::pos), vel_dot(xdot + rigid::vel), omg_dot(xdot + rigid::omg);
@@ -255,7 +255,8 @@ void Simulation::refresh_derived()
     const Vec3 r_ecef = Eigen::Map<const Vec3>(&x_[rigid::pos]);
     const Mat3 ecef2bas = quat_to_dcm(Eigen::Map<const Quat>(&x_[rigid::att]));
     const Vec3 vel_bas = Eigen::Map<const Vec3>(&x_[rigid::vel]);
-    const Mat3 ecef2ned_m = ecef2ned(sig[cs.lat], sig[cs.lon]);
+    const Geodetic geo = ecef_to_geodetic(planet, r_ecef);
+    const Mat3 ecef2ned_m = ecef2ned(geo.lat, geo.lon);
 
     const Vec3 vel_ecef = ecef2bas.transpose() * vel_bas;
     const Vec3 vel_ned = ecef2ned_m * vel_ecef;
@@ -275,6 +276,8 @@ void Simulation::refresh_derived()
         sig[cs.vel_ned[i]] = vel_ned[i];
         sig[cs.wind_ned[i]] = wind_ned[i];
     }
+    sig[cs.lat] = geo.lat;
+    sig[cs.lon] = geo.lon;
     sig[cs.roll] = euler.roll;
     sig[cs.pitch] = euler.pitch;
     sig[cs.yaw] = euler.yaw;
