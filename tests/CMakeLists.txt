@@ -28,3 +28,13 @@ endforeach()
 add_test(NAME "kestrel run with no script flies the bundled default and writes out/"
          COMMAND bash -c "rm -rf out && \"$<TARGET_FILE:kestrel>\" run && test -s out/atmos_06.csv"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# The README's embedding example, compiled and run as it stands.
+add_executable(kestrel_embed_example ${CMAKE_CURRENT_SOURCE_DIR}/examples/embed.cpp)
+target_link_libraries(kestrel_embed_example PRIVATE kestrel_engine)
+add_test(NAME "the README's embedding example compiles and flies the sphere"
+         COMMAND kestrel_embed_example ${CMAKE_SOURCE_DIR}/aircraft/nasa/sphere.xml)
+set_tests_properties("the README's embedding example compiles and flies the sphere" PROPERTIES
+                     PASS_REGULAR_EXPRESSION "t = 10.00 s  height [0-9.]+ m")
+add_test(NAME "the README shows the embedding example exactly as compiled"
+         COMMAND bash -c "awk '/^<!-- embed.cpp -->/{f=1;next} f&&/^```cpp/{next} f&&/^```/{exit} f' \"${CMAKE_SOURCE_DIR}/README.md\" | diff - \"${CMAKE_CURRENT_SOURCE_DIR}/examples/embed.cpp\"")

@@ -40,6 +40,7 @@ constexpr NamedUnit k_units[] = {
     {"g", 1e-3, 0.0, dim::mass},
     {"slug", 14.59390294, 0.0, dim::mass},
     {"lbm", 0.45359237, 0.0, dim::mass},
+    {"lb", 0.45359237, 0.0, dim::mass}, // pound as mass (the weight-and-balance pound); force is lbf
     // time ("h" is the hour)
     {"s", 1.0, 0.0, dim::time},
     {"min", 60.0, 0.0, dim::time},
@@ -135,7 +136,15 @@ bool fail(std::string* why, std::string message)
     return false;
 }
 
-std::string quoted(std::string_view s) { return "'" + std::string(s) + "'"; }
+std::string quoted(std::string_view s)
+{
+    std::string out;
+    out.reserve(s.size() + 2);
+    out.push_back('\'');
+    out.append(s);
+    out.push_back('\'');
+    return out;
+}
 
 // Levenshtein distance in half-steps: a change of letter case costs 1, any other edit 2, so "FT"
 // suggests "ft" rather than an unrelated two-letter name.
@@ -225,12 +234,18 @@ std::string base_units(const Dimension& d)
             part += '*';
         part += symbols[i];
         const int magnitude = std::abs(exps[i]);
-        if (magnitude != 1)
-            part += "^" + std::to_string(magnitude);
+        if (magnitude != 1) {
+            part.push_back('^');
+            part.append(std::to_string(magnitude));
+        }
     }
     if (num.empty())
-        num = "1";
-    return den.empty() ? num : num + "/" + den;
+        num.push_back('1');
+    if (!den.empty()) {
+        num.push_back('/');
+        num.append(den);
+    }
+    return num;
 }
 
 } // namespace

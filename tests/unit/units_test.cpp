@@ -61,6 +61,7 @@ TEST_CASE("every listed unit name has its exact SI factor and dimension", "[unit
     check_unit("g", 1e-3, dim::mass);
     check_unit("slug", 14.59390294, dim::mass);
     check_unit("lbm", 0.45359237, dim::mass);
+    check_unit("lb", 0.45359237, dim::mass);
     check_unit("s", 1.0, dim::time);
     check_unit("min", 60.0, dim::time);
     check_unit("h", 3600.0, dim::time);
@@ -199,7 +200,7 @@ TEST_CASE("an unknown unit is reported with the closest known name", "[units]")
     CHECK(error_for_unit("fot/s") == "unknown unit 'fot' in 'fot/s'; did you mean 'ft'?");
     CHECK_THAT(error_for_unit("FT"), Catch::EndsWith("did you mean 'ft'?"));
     CHECK_THAT(error_for_unit("slugs*ft2"), Catch::EndsWith("did you mean 'slug'?"));
-    CHECK_THAT(error_for_unit("lbs"), Catch::EndsWith("did you mean 'lbm' or 'lbf'?"));
+    CHECK_THAT(error_for_unit("lbs"), Catch::EndsWith("did you mean 'lbm' or 'lb' or 'lbf'?"));
     CHECK_THAT(error_for_unit("dge"), Catch::Contains("unknown unit 'dge'"));
     CHECK(error_for_unit("zzzzzzzz") == "unknown unit 'zzzzzzzz' in 'zzzzzzzz'");
     CHECK_FALSE(parse_unit("fot").has_value()); // no message requested: must not crash
