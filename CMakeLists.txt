@@ -14,6 +14,11 @@ option(KESTREL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(KESTREL_BUILD_TESTS "Build the test suite" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# GCC 12 reports a false -Wrestrict inside libstdc++ for "literal" + std::string at -O3
+# (GCC bug 105329, fixed in GCC 13); it points at no fault of ours.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 if(KESTREL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

@@ -5,17 +5,32 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <sstream>
 
 namespace kestrel {
 namespace {
 
+// More steps than this is a mistake in the script (a run of 1e12 steps takes days), and beyond 2^53
+// the step count would no longer be exact in a double.
+constexpr double max_steps = 1e12;
+
+std::string number(double v)
+{
+    std::ostringstream out;
+    out << v;
+    return out.str();
+}
+
 std::uint64_t whole_steps(const XmlNode& where, const char* what, double duration, double step)
 {
     const double n = duration / step;
+    if (!(n <= max_steps))
+        where.fail(std::string(what) + " is " + number(n) + " steps of " + number(step) +
+                   " s, more than the limit of 1e12");
     const double rounded = std::round(n);
     if (std::abs(n - rounded) > 1e-6 * std::max(1.0, rounded))
-        where.fail(std::string(what) + " (" + std::to_string(duration) + " s) is not a whole number of steps of " +
-                   std::to_string(step) + " s");
+        where.fail(std::string(what) + " (" + number(duration) + " s) is not a whole number of steps of " +
+                   number(step) + " s");
     return static_cast<std::uint64_t>(rounded);
 }
 
@@ -27,6 +42,11 @@ InitialConditions read_initial(const XmlNode& node)
     ic.position.h = node.optional_child_quantity("height", dim::length).value_or(0.0);
     if (std::abs(ic.position.lat) > std::numbers::pi / 2 + 1e-12)
         node.required_child("latitude").fail("latitude must lie within ±90°");
+    if (std::abs(ic.position.lon) > 2.0 * std::numbers::pi + 1e-12)
+        node.required_child("longitude").fail("longitude must lie within ±360°");
+    // Below -10 km the geodetic solution and the atmosphere have no meaning for a flying vehicle.
+    if (ic.position.h < -10000.0)
+        node.required_child("height").fail("height must be at least -10 km");
 
     if (auto att = node.child("attitude")) {
         const auto unit = att->attribute("unit");
@@ -113,6 +133,9 @@ OutputSpec read_output(const XmlNode& node, const Vehicle& vehicle, double step)
         node.fail("output file '" + out.file + "' must be a relative path inside the output folder (no '..')");
     if (file.extension() != ".csv")
         node.fail("output file '" + out.file + "' must end in .csv");
+    if (file.stem().extension() == ".partial")
+        node.fail("output file '" + out.file + "' may not end in .partial.csv: that name is kept for unfinished output");
+    out.file = file.lexically_normal().string();
 
     double period = step;
     if (node.attribute("rate") && node.attribute("period"))
@@ -155,6 +178,13 @@ OutputSpec read_output(const XmlNode& node, const Vehicle& vehicle, double step)
     }
     if (out.columns.empty())
         node.fail("an <output> needs at least one <column signal=\"…\"/>");
+    for (std::size_t i = 0; i < out.columns.size(); ++i) {
+        if (out.columns[i].header.empty())
+            node.children("column")[i].fail("empty header");
+        for (std::size_t j = 0; j < i; ++j)
+            if (out.columns[j].header == out.columns[i].header)
+                node.children("column")[i].fail("header '" + out.columns[i].header + "' is used by another column of this output");
+    }
     return out;
 }
 
@@ -175,6 +205,8 @@ Scenario load_scenario(const std::filesystem::path& path, const Registry& regist
         std::filesystem::weakly_canonical(path.parent_path() / aircraft.required_attribute("file"));
     if (!std::filesystem::exists(aircraft_file))
         aircraft.fail("aircraft file '" + aircraft_file.string() + "' does not exist (paths are relative to the script)");
+    if (!std::filesystem::is_regular_file(aircraft_file))
+        aircraft.fail("aircraft file '" + aircraft_file.string() + "' is not a regular file");
     s.notes.push_back("aircraft: " + aircraft_file.string());
     s.vehicle = load_vehicle(aircraft_file, registry);
 
@@ -193,8 +225,12 @@ Scenario load_scenario(const std::filesystem::path& path, const Registry& regist
         run.fail("end (" + run.required_attribute("end") + ") must come after the start");
     s.step_count = whole_steps(run, "the run from start to end", end - s.start_time, s.step);
 
-    for (const auto& e : root.children("event"))
+    for (const auto& e : root.children("event")) {
         s.events.push_back(read_event(e, *s.vehicle));
+        if (s.events.back().time > end + 0.5 * s.step || s.events.back().time < s.start_time - 0.5 * s.step)
+            e.fail("event time " + e.required_attribute("time") + " lies outside the run (" + number(s.start_time) +
+                   " s to " + number(end) + " s)");
+    }
     std::stable_sort(s.events.begin(), s.events.end(), [](auto& a, auto& b) { return a.time < b.time; });
     for (const auto& o : root.children("output")) {
         s.outputs.push_back(read_output(o, *s.vehicle, s.step));

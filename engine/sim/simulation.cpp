@@ -223,8 +223,12 @@ bool Simulation::step()
     Eigen::Map<Quat> att(&stage_[rigid::att]);
     att /= att.norm();
 
-    if (!check_finite(stage_))
+    if (!check_finite(stage_)) {
+        // The stages overwrote the signals; make them those of the state that is kept.
+        k1_valid_ = false;
+        ensure_evaluated();
         return false;
+    }
     x_.swap(stage_);
     ++steps_;
     k1_valid_ = false;

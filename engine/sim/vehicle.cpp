@@ -52,6 +52,10 @@ std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, c
                     known += (known.empty() ? "<" : ", <") + n + ">";
                 node.fail("unknown component <" + kind + ">; known components: " + known);
             }
+            const std::string name = node.attribute("name").value_or(kind);
+            for (const auto& other : vehicle->components)
+                if (other->name() == name)
+                    node.fail("a component named '" + name + "' already exists; give each a unique name");
             const auto states_before = ctx.state_count();
             const auto hints_before = ctx.hint_count();
             auto component = (*factory)(node, ctx);
@@ -59,9 +63,6 @@ std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, c
             component->state_count = ctx.state_count() - states_before;
             component->hint_offset = hints_before;
             component->hint_count = ctx.hint_count() - hints_before;
-            for (const auto& other : vehicle->components)
-                if (other->name() == component->name())
-                    node.fail("a component named '" + component->name() + "' already exists; give each a unique name");
             vehicle->components.push_back(std::move(component));
         }
     }

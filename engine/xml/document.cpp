@@ -1,5 +1,6 @@
 #include "xml/document.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -23,6 +24,13 @@ std::string_view trim(std::string_view s)
         return {};
     const auto last = s.find_last_not_of(" \t\r\n");
     return s.substr(first, last - first + 1);
+}
+
+// "a length", "an angle".
+std::string with_article(const std::string& noun)
+{
+    const bool vowel = !noun.empty() && std::string_view("aeiou").find(noun.front()) != std::string_view::npos;
+    return (vowel ? "an " : "a ") + noun;
 }
 
 std::string join(const std::set<std::string, std::less<>>& names)
@@ -69,8 +77,14 @@ XmlDocument::XmlDocument(const std::filesystem::path& path) : path_(path), file_
         throw LoadError(file_, 0, "", "cannot read file");
     const std::string content = buffer.str();
     if (doc_.Parse(content.data(), content.size()) != tinyxml2::XML_SUCCESS)
-        throw LoadError(file_, doc_.ErrorLineNum(), "",
+        throw LoadError(file_, std::max(1, doc_.ErrorLineNum()), "",
                         std::string("malformed XML: ") + tinyxml2::XMLDocument::ErrorIDToName(doc_.ErrorID()));
+    if (const auto* root = doc_.RootElement(); root && root->NextSiblingElement()) {
+        const auto* second = root->NextSiblingElement();
+        throw LoadError(file_, second->GetLineNum(), tag_of(second),
+                        "a second top-level element after </" + std::string(root->Name()) +
+                            ">: a file has one root element");
+    }
 }
 
 XmlNode XmlDocument::root(const char* expected_root)
@@ -106,6 +120,9 @@ void XmlDocument::check_element(const tinyxml2::XMLElement* el, const std::strin
         throw LoadError(file_, el->GetLineNum(), parent_path.empty() ? tag_of(el) : parent_path,
                         "unknown element <" + std::string(el->Name()) + ">" + expected);
     }
+    if (!it->second.text_read && el->GetText() && !trim(el->GetText()).empty())
+        throw LoadError(file_, el->GetLineNum(), path,
+                        "unexpected text '" + std::string(trim(el->GetText())) + "': this element takes no text");
     for (const auto* attr = el->FirstAttribute(); attr; attr = attr->Next()) {
         if (!it->second.asked_attributes.count(attr->Name())) {
             std::string expected = it->second.asked_attributes.empty()
@@ -176,8 +193,10 @@ std::vector<XmlNode> XmlNode::all_children() const
 
 void XmlNode::accept_subtree() const
 {
+    doc_->seen_[el_].text_read = true;
     for (const auto* c = el_->FirstChildElement(); c; c = c->NextSiblingElement()) {
         XmlNode node(doc_, c, path_ + "/" + tag_of(c));
+        doc_->seen_[c].text_read = true;
         for (const auto* a = c->FirstAttribute(); a; a = a->Next())
             doc_->seen_[c].asked_attributes.insert(a->Name());
         node.accept_subtree();
@@ -220,12 +239,14 @@ std::string XmlNode::choice_attribute(const char* name, const std::vector<std::s
 
 std::string XmlNode::text() const
 {
+    doc_->seen_[el_].text_read = true;
     const char* t = el_->GetText();
     return t ? std::string(trim(t)) : std::string();
 }
 
 std::string XmlNode::raw_text() const
 {
+    doc_->seen_[el_].text_read = true;
     const char* t = el_->GetText();
     return t ? std::string(t) : std::string();
 }
@@ -316,8 +337,8 @@ double XmlNode::attribute_quantity(const char* name, const Dimension& expected, 
         q = Quantity{*parse_number(text) * u->scale + u->offset, u->dim};
     }
     if (!(q->dim == expected))
-        fail(std::string("attribute '") + name + "' = '" + text + "' is a " + describe(q->dim) + "; expected a " +
-             describe(expected));
+        fail(std::string("attribute '") + name + "' = '" + text + "' is " + with_article(describe(q->dim)) +
+             "; expected " + with_article(describe(expected)));
     return q->value_si;
 }
 

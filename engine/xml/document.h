@@ -45,6 +45,7 @@ private:
     friend class XmlNode;
     struct Seen {
         bool used = false;
+        bool text_read = false;
         std::set<std::string, std::less<>> asked_children;
         std::set<std::string, std::less<>> asked_attributes;
     };

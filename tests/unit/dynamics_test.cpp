@@ -150,8 +150,7 @@ TEST_CASE("a body with its centre of mass off the reference point moves its cent
     CHECK(worst_vel < 1e-8);
     CHECK(worst_att < 1e-10);
     CHECK(worst_rate < 1e-10);
-    // The Euler angles reported for the two are those of the same axes (NED at nearby points: not equal,
-    // but the rates and the ECEF attitude are), and the aerodynamic totals are zero for both.
+    // No aerodynamics: nothing but gravity acted on either body.
     CHECK(b.signal(offset->core.aero_force[0]) == 0.0);
 }
 

@@ -93,7 +93,8 @@ TEST_CASE("euler_to_dcm equals T(Phi,Theta,Psi) of eq. 1.4 element by element an
     }
 }
 
-TEST_CASE("euler_to_dcm turns NED components into body components: a nose-up pitch puts the north axis below body x",
+TEST_CASE("euler_to_dcm is passive: pitched up 30 deg the local down axis has -sin 30 deg along body x, yawed 90 deg "
+          "right east is body x",
           "[rotation]")
 {
     // Pitched up by 30 deg, the local vertical (down, NED z) has a negative component along body x.

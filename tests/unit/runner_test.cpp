@@ -152,10 +152,14 @@ TEST_CASE("a ramp starts from the value at its start, is linear in time and reac
     // 3.5 s: from 1 toward 0 over 2 s, cut at 3.8 s.
     for (std::size_t i = 350; i < 380; ++i)
         REQUIRE(x[i] == Approx(1.0 - 0.5 * (t[i] - 3.5)).margin(1e-12));
-    // The input drives the dynamics: the drag coefficient 0.2 + 10 x slows the fall once x > 0.
-    const auto& h = column(fast, "h");
-    const double fall_rate_before = (h[100] - h[110]) / 0.1, fall_rate_late = (h[390] - h[400]) / 0.1;
-    CHECK(fall_rate_late < fall_rate_before + 9.81 * 2.9);
+    // The input drives the dynamics: with the drag coefficient 0.2 + 10 x raised, the ball falls less far.
+    TempDir calm("no-events");
+    const Run plain = run_in(calm, script_xml(""));
+    REQUIRE(plain.result.ok);
+    const double h_events = column(fast, "h").back();
+    const double h_plain = column(read_csv((plain.out / "fast.csv").string()), "h").back();
+    INFO("end height " << h_events << " m with the events, " << h_plain << " m without");
+    CHECK(h_events > h_plain + 1.0);
 }
 
 TEST_CASE("an output at rate 10 Hz with a step of 0.01 s writes the rows 0, 0.1, ..., end, the same values as every "

@@ -30,8 +30,8 @@ public:
         for (int i = 0; i < 3; ++i) {
             const char* used = force_names[i][wind_axes_ ? 0 : 1];
             const char* other = force_names[i][wind_axes_ ? 1 : 0];
-            if (node.child(other))
-                node.fail(std::string("<") + other + "> belongs to axes=\"" + (wind_axes_ ? "body" : "wind") +
+            if (auto wrong = node.child(other))
+                wrong->fail(std::string("<") + other + "> belongs to axes=\"" + (wind_axes_ ? "body" : "wind") +
                           "\"; this element has axes=\"" + (wind_axes_ ? "wind" : "body") + "\", use <" + used + ">");
             if (auto c = node.child(used))
                 force_[i] = read_coefficient(*c, ctx, tables_, hint);
