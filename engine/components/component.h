@@ -6,6 +6,7 @@
 #pragma once
 
 #include "atmosphere/us1976.h"
+#include "earth/ground.h"
 #include "math/rotation.h"
 #include "math/table.h"
 
@@ -22,7 +23,12 @@ struct FlightView {
     Vec3 omg_bas = Vec3::Zero();     // body angular velocity relative to inertial space
     Vec3 omg_rel_bas = Vec3::Zero(); // ... relative to the Earth (and so to the air mass)
     Mat3 ecef2bas = Mat3::Identity();
-    double height = 0.0;             // geometric height above the ellipsoid [m]
+    // Local NED → body. Filled only for vehicles whose components asked for the local frame at load
+    // (BuildContext::require_local_frame) or when there is wind; identity otherwise.
+    Mat3 ned2bas = Mat3::Identity();
+    double height = 0.0;             // geometric height of the body reference point above the ellipsoid [m]
+    double height_agl = 0.0;         // ... above the ground plane [m]
+    const Ground* ground = nullptr;  // never null during an evaluation
     AirState air{};
     double airspeed = 0.0;           // true airspeed [m/s]
     double mach = 0.0;
@@ -38,6 +44,21 @@ struct ComponentIo {
     double* signals = nullptr;  // the signal array: a component writes only the signals it declared
 };
 
+// Mass, first moment and inertia about the body reference point O, summed over parts (eq. 2.210-2.213).
+struct MassSum {
+    double mass = 0.0;                        // [kg]
+    Vec3 first_moment_bas = Vec3::Zero();     // S = Σ m·r [kg·m]
+    Mat3 inertia_o = Mat3::Zero();            // about O, body axes [kg·m²]
+
+    // Adds a point mass (eq. 2.210 with I_0 = 0).
+    void add_point(double m, const Vec3& r_bas)
+    {
+        mass += m;
+        first_moment_bas += m * r_bas;
+        inertia_o += m * (r_bas.squaredNorm() * Mat3::Identity() - r_bas * r_bas.transpose());
+    }
+};
+
 struct ForceMoment {
     Vec3 for_bas = Vec3::Zero(); // [N]
     Vec3 mom_bas = Vec3::Zero(); // [N·m] about the body reference point
@@ -50,6 +71,11 @@ class Component {
 public:
     virtual ~Component() = default;
     virtual void evaluate(const FlightView& flight, const ComponentIo& io, ForceMoment& out) const = 0;
+    // Components that carry mass (point masses, fuel tanks) add it here. It is read at the start of
+    // each step, from the states and signals then, so the mass matrix changes at most once a step.
+    virtual bool has_mass() const { return false; }
+    virtual void add_mass(const double* /*x*/, const double* /*signals*/, MassSum& /*sum*/) const {}
+
     // Writes the component's continuous states at the start of a run (zero unless overridden).
     virtual void initial_state(double* x) const
     {

@@ -22,10 +22,10 @@ SignalId BuildContext::read_signal(const XmlNode& where, const std::string& name
     return *id;
 }
 
-std::uint32_t BuildContext::add_states(const std::vector<std::string>& names)
+std::uint32_t BuildContext::add_states(const std::vector<StateInfo>& states)
 {
     const auto first = state_count();
-    state_names_.insert(state_names_.end(), names.begin(), names.end());
+    states_.insert(states_.end(), states.begin(), states.end());
     return first;
 }
 

@@ -28,17 +28,26 @@ public:
 
     // Reserves continuous states (named for health messages) and table hints. A component reaches its
     // own through ComponentIo, which starts at its first; the builder records the offsets.
-    std::uint32_t add_states(const std::vector<std::string>& names);
+    struct StateInfo {
+        std::string name; // e.g. "propulsion/engine/shaft-speed"; a script may set it in <initial><state>
+        Dimension dim;
+    };
+    std::uint32_t add_states(const std::vector<StateInfo>& states);
     std::uint32_t add_hints(std::uint32_t count);
 
-    std::uint32_t state_count() const { return static_cast<std::uint32_t>(state_names_.size()); }
+    // Asks for FlightView::ned2bas to be filled at every evaluation (landing gear needs the ground's normal).
+    void require_local_frame() { local_frame_ = true; }
+    bool local_frame_required() const { return local_frame_; }
+
+    std::uint32_t state_count() const { return static_cast<std::uint32_t>(states_.size()); }
     std::uint32_t hint_count() const { return hints_; }
-    const std::vector<std::string>& state_names() const { return state_names_; }
+    const std::vector<StateInfo>& states() const { return states_; }
 
 private:
     SignalCatalog& signals_;
-    std::vector<std::string> state_names_;
+    std::vector<StateInfo> states_;
     std::uint32_t hints_ = 0;
+    bool local_frame_ = false;
 };
 
 using ComponentFactory = std::function<std::unique_ptr<Component>(const XmlNode&, BuildContext&)>;

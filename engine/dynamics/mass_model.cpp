@@ -2,11 +2,18 @@
 
 namespace kestrel {
 
-MassModel::MassModel(const MassProperties& p)
-    : mass(p.mass), first_moment_bas(p.mass * p.cm_bas), cm_bas(p.cm_bas)
+MassSum mass_about_origin(const MassProperties& p)
 {
-    // Steiner: I_O = I_CM + m (|r|² 1 − r rᵀ).
-    inertia_o = p.inertia_cm + p.mass * (p.cm_bas.squaredNorm() * Mat3::Identity() - p.cm_bas * p.cm_bas.transpose());
+    MassSum sum;
+    sum.add_point(p.mass, p.cm_bas);
+    sum.inertia_o += p.inertia_cm;
+    return sum;
+}
+
+MassModel::MassModel(const MassSum& sum)
+    : mass(sum.mass), first_moment_bas(sum.first_moment_bas), cm_bas(sum.first_moment_bas / sum.mass),
+      inertia_o(sum.inertia_o)
+{
     const Mat3 s_cross = skew(first_moment_bas);
     matrix.topLeftCorner<3, 3>() = mass * Mat3::Identity();
     matrix.topRightCorner<3, 3>() = -s_cross;  // Ω̇ × S

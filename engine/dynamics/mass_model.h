@@ -2,6 +2,7 @@
 // change of mass (not per RK4 stage): eq. 2.25 is then one 6×6 product per stage.
 #pragma once
 
+#include "components/component.h"
 #include "components/mass/mass_properties.h"
 
 #include <Eigen/Cholesky>
@@ -11,6 +12,9 @@ namespace kestrel {
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 
+// The rigid body's own mass as a sum about O: Steiner's theorem moves its inertia from the centre of mass.
+MassSum mass_about_origin(const MassProperties& p);
+
 struct MassModel {
     double mass = 0.0;
     Vec3 first_moment_bas = Vec3::Zero(); // S = m·r_CM (eq. 2.10)
@@ -19,7 +23,7 @@ struct MassModel {
     Mat6 matrix = Mat6::Zero();           // eq. 2.24
     Mat6 inverse = Mat6::Zero();          // M⁻¹, from the Cholesky factor (M is symmetric positive definite)
 
-    explicit MassModel(const MassProperties& p);
+    explicit MassModel(const MassSum& sum);
     MassModel() = default;
 };
 

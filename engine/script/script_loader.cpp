@@ -34,6 +34,26 @@ std::uint64_t whole_steps(const XmlNode& where, const char* what, double duratio
     return static_cast<std::uint64_t>(rounded);
 }
 
+void read_state_values(const XmlNode& node, const Vehicle& vehicle, InitialConditions& ic)
+{
+    for (const auto& st : node.children("state")) {
+        const std::string name = st.required_attribute("name");
+        const auto& states = vehicle.component_state_info;
+        std::size_t index = states.size();
+        for (std::size_t i = 0; i < states.size(); ++i)
+            if (states[i].name == name)
+                index = i;
+        if (index == states.size()) {
+            std::string known;
+            for (const auto& s : states)
+                known += (known.empty() ? "" : ", ") + s.name;
+            st.fail("the aircraft has no state '" + name + "'" +
+                    (known.empty() ? std::string("; it has no component states") : "; its states: " + known));
+        }
+        ic.state_values.emplace_back(index, st.quantity(states[index].dim));
+    }
+}
+
 InitialConditions read_initial(const XmlNode& node)
 {
     InitialConditions ic;
@@ -213,7 +233,23 @@ Scenario load_scenario(const std::filesystem::path& path, const Registry& regist
     s.environment.planet = read_planet(root.child("planet"));
     s.environment.atmosphere = read_atmosphere(root.child("atmosphere"));
     s.environment.wind = read_wind(root.child("wind"));
-    s.initial = read_initial(root.required_child("initial"));
+    const auto initial = root.required_child("initial");
+    s.initial = read_initial(initial);
+    read_state_values(initial, *s.vehicle, s.initial);
+    if (auto ground = root.child("ground")) {
+        if (ground->attribute("elevation"))
+            s.environment.ground.elevation = ground->attribute_quantity("elevation", dim::length);
+        if (const auto surface = ground->attribute("surface")) {
+            const Surface* found = find_surface(*surface);
+            if (!found) {
+                std::string known;
+                for (const auto& k : known_surfaces())
+                    known += (known.empty() ? "" : ", ") + k.name;
+                ground->fail("unknown surface '" + *surface + "'; known surfaces: " + known);
+            }
+            s.environment.ground.surface = *found;
+        }
+    }
 
     const auto run = root.required_child("run");
     s.step = run.attribute_quantity("step", dim::time);

@@ -39,6 +39,9 @@ CoreSignals declare_core_signals(SignalCatalog& c)
                                "total aerodynamic moment about the centre of mass, body axes");
     }
     s.mass = add("mass/total", dim::mass, "total mass");
+    for (int i = 0; i < 3; ++i)
+        s.cg[i] = add((std::string("mass/cg-") + axes[i]).c_str(), dim::length,
+                      "centre of mass from the body reference point, body axes");
 
     s.lat = add("position/latitude", dim::angle, "geodetic latitude");
     s.first_derived = s.lat;

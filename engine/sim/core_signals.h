@@ -18,6 +18,7 @@ struct CoreSignals {
     SignalId gravity;                   // magnitude of gravitation at the centre of mass
     SignalId aero_force[3], aero_moment[3]; // aerodynamic totals, body axes, moment about the centre of mass
     SignalId mass;
+    SignalId cg[3];                     // centre of mass from the body reference point, body axes
     // Derived on demand, before outputs and events read them.
     SignalId lat, lon;
     SignalId eci[3], ecef[3], vel_eci[3], vel_ned[3];

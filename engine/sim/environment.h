@@ -3,6 +3,7 @@
 
 #include "atmosphere/us1976.h"
 #include "atmosphere/wind.h"
+#include "earth/ground.h"
 #include "earth/planet.h"
 
 namespace kestrel {
@@ -11,6 +12,7 @@ struct Environment {
     Planet planet = wgs84();
     StandardAtmosphere1976 atmosphere{};
     Wind wind{};
+    Ground ground{};
 };
 
 } // namespace kestrel

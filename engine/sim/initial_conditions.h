@@ -5,6 +5,8 @@
 #include "math/rotation.h"
 
 #include <optional>
+#include <utility>
+#include <vector>
 
 namespace kestrel {
 
@@ -19,6 +21,10 @@ struct InitialConditions {
 
     Vec3 rates_bas = Vec3::Zero();
     bool rates_inertial = false;   // body rates relative to inertial space (true) or to the Earth
+
+    // Component states set by name at the start (e.g. a fuel tank's contents): index among the
+    // vehicle's component states, and value in SI.
+    std::vector<std::pair<std::size_t, double>> state_values;
 };
 
 } // namespace kestrel

@@ -9,7 +9,7 @@
 namespace kestrel {
 
 Simulation::Simulation(std::shared_ptr<const Vehicle> vehicle, Environment environment, double step)
-    : vehicle_(std::move(vehicle)), env_(std::move(environment)), mass_(vehicle_->mass), dt_(step)
+    : vehicle_(std::move(vehicle)), env_(std::move(environment)), mass_(mass_about_origin(vehicle_->mass)), dt_(step)
 {
     if (!(dt_ > 0.0) || !std::isfinite(dt_))
         throw std::invalid_argument("the step must be positive and finite");
@@ -31,7 +31,7 @@ std::string Simulation::state_name(std::size_t i) const
         "rates/inertial-p", "rates/inertial-q", "rates/inertial-r"};
     if (i < rigid::count)
         return names[i];
-    return vehicle_->component_state_names.at(i - rigid::count);
+    return vehicle_->component_state_info.at(i - rigid::count).name;
 }
 
 void Simulation::reset(const InitialConditions& ic, double start_time)
@@ -68,9 +68,42 @@ void Simulation::reset(const InitialConditions& ic, double start_time)
     omg = omg_bas;
     for (const auto& c : vehicle_->components)
         c->initial_state(&x_[rigid::count + c->state_offset]);
-    signals_[vehicle_->core.mass] = mass_.mass;
+    for (const auto& [index, value] : ic.state_values)
+        x_.at(rigid::count + index) = value;
+    update_mass();
     k1_valid_ = false;
     ensure_evaluated();
+}
+
+void Simulation::update_mass()
+{
+    const CoreSignals& cs = vehicle_->core;
+    if (vehicle_->variable_mass) {
+        MassSum sum = mass_about_origin(vehicle_->mass);
+        for (const auto& c : vehicle_->components)
+            if (c->has_mass())
+                c->add_mass(&x_[rigid::count + c->state_offset], signals_.data(), sum);
+        mass_ = MassModel(sum);
+    }
+    signals_[cs.mass] = mass_.mass;
+    for (int i = 0; i < 3; ++i)
+        signals_[cs.cg[i]] = mass_.cm_bas[i];
+}
+
+void Simulation::set_state(const std::vector<double>& x)
+{
+    if (x.size() != x_.size())
+        throw std::invalid_argument("set_state: the state has " + std::to_string(x_.size()) + " values");
+    x_ = x;
+    update_mass();
+    k1_valid_ = false;
+    ensure_evaluated();
+}
+
+void Simulation::derivative(std::vector<double>& xdot)
+{
+    ensure_evaluated();
+    xdot = k1_;
 }
 
 void Simulation::set_input(SignalId id, double value)
@@ -104,9 +137,11 @@ void Simulation::evaluate(const double* x, double* xdot, double t)
     const Eigen::Map<const Vec3> omg_bas(x + rigid::omg);
 
     const Mat3 ecef2bas = quat_to_dcm(att);
-    // Only the wind needs the local NED axes; otherwise the height is all a stage needs.
+    // Only the wind and the ground need the local NED axes; otherwise the height is all a stage needs.
     const bool windy = !env_.wind.calm();
-    const Geodetic geo = windy ? ecef_to_geodetic(planet, r_ecef) : Geodetic{0.0, 0.0, ecef_to_height(planet, r_ecef)};
+    const bool local = windy || vehicle_->needs_local_frame;
+    const Geodetic geo = local ? ecef_to_geodetic(planet, r_ecef) : Geodetic{0.0, 0.0, ecef_to_height(planet, r_ecef)};
+    const Mat3 ned2ecef = local ? Mat3(ecef2ned(geo.lat, geo.lon).transpose()) : Mat3::Identity();
     const AirState air = env_.atmosphere.at_geometric_height(geo.h);
 
     const Vec3 omg_earth_ecef(0.0, 0.0, planet.omega);
@@ -119,12 +154,16 @@ void Simulation::evaluate(const double* x, double* xdot, double t)
     view.vel_air_bas = vel_bas;
     if (windy) {
         const Vec3 wind_ned = env_.wind.wind_ned(geo.h, &hints_[vehicle_->component_hints]);
-        view.vel_air_bas -= ecef2bas * (ecef2ned(geo.lat, geo.lon).transpose() * wind_ned);
+        view.vel_air_bas -= ecef2bas * (ned2ecef * wind_ned);
     }
+    if (local)
+        view.ned2bas = ecef2bas * ned2ecef;
     view.omg_bas = omg_bas;
     view.omg_rel_bas = omg_rel_bas;
     view.ecef2bas = ecef2bas;
     view.height = geo.h;
+    view.height_agl = geo.h - env_.ground.elevation;
+    view.ground = &env_.ground;
     view.air = air;
     view.airspeed = view.vel_air_bas.norm();
     view.mach = view.airspeed / air.speed_of_sound;
@@ -231,6 +270,8 @@ bool Simulation::step()
     }
     x_.swap(stage_);
     ++steps_;
+    if (vehicle_->variable_mass)
+        update_mass();
     k1_valid_ = false;
     ensure_evaluated();
     return true;

@@ -70,7 +70,13 @@ public:
 
     void refresh_derived();
 
+    // For trim and linearisation: replace the whole state (same layout as state()) and evaluate the
+    // derivative there, at the current time and inputs. Signals then describe that state.
+    void set_state(const std::vector<double>& x);
+    void derivative(std::vector<double>& xdot);
+
 private:
+    void update_mass();
     void evaluate(const double* x, double* xdot, double t);
     void ensure_evaluated();
     bool check_finite(const std::vector<double>& x);

@@ -66,9 +66,12 @@ std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, c
             vehicle->components.push_back(std::move(component));
         }
     }
-    vehicle->component_state_names = ctx.state_names();
+    vehicle->component_state_info = ctx.states();
     vehicle->component_states = ctx.state_count();
     vehicle->component_hints = ctx.hint_count();
+    vehicle->needs_local_frame = ctx.local_frame_required();
+    for (const auto& c : vehicle->components)
+        vehicle->variable_mass = vehicle->variable_mass || c->has_mass();
     doc.check_all_used();
     return vehicle;
 }

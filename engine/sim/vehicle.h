@@ -21,9 +21,11 @@ public:
     SignalCatalog signals;
     CoreSignals core{};
     std::vector<std::unique_ptr<Component>> components;
-    std::vector<std::string> component_state_names; // in the order of the state vector after the rigid body
+    std::vector<BuildContext::StateInfo> component_state_info; // in state-vector order after the rigid body
     std::uint32_t component_states = 0;
     std::uint32_t component_hints = 0;
+    bool needs_local_frame = false; // some component reads FlightView::ned2bas
+    bool variable_mass = false;     // some component adds mass
 };
 
 // Loads an aircraft file. Throws LoadError naming file, line and element for any bad input.
