@@ -27,7 +27,12 @@ struct FlightView {
     // (BuildContext::require_local_frame) or when there is wind; identity otherwise.
     Mat3 ned2bas = Mat3::Identity();
     double height = 0.0;             // geometric height of the body reference point above the ellipsoid [m]
-    double height_agl = 0.0;         // ... above the ground plane [m]
+    double height_agl = 0.0;         // ... above the ground, vertically [m]
+    // The ground plane: its upward unit normal in body axes, and the distance of the body reference point
+    // from it along that normal (positive above). A point r_bas is at ground_distance + ground_up_bas·r_bas.
+    // Filled with the local frame (see ned2bas).
+    Vec3 ground_up_bas = Vec3(0.0, 0.0, -1.0);
+    double ground_distance = 0.0;
     const Ground* ground = nullptr;  // never null during an evaluation
     AirState air{};
     double airspeed = 0.0;           // true airspeed [m/s]

@@ -19,8 +19,13 @@ struct Surface {
 const std::vector<Surface>& known_surfaces();
 const Surface* find_surface(std::string_view name);
 
+// Level ground follows the ellipsoid at `elevation`. Sloped ground is a true plane through the point
+// at `elevation` below the start position, tilted by `slope` so that it falls toward the true
+// azimuth `downhill` (for parking and taxi tests; over kilometres the Earth's curvature departs from it).
 struct Ground {
-    double elevation = 0.0; // height of the ground plane above the ellipsoid [m]
+    double elevation = 0.0; // height of the ground above the ellipsoid [m]
+    double slope = 0.0;     // [rad]
+    double downhill = 0.0;  // azimuth the ground falls toward [rad]
     Surface surface = known_surfaces().front();
 };
 

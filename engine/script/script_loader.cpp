@@ -239,6 +239,13 @@ Scenario load_scenario(const std::filesystem::path& path, const Registry& regist
     if (auto ground = root.child("ground")) {
         if (ground->attribute("elevation"))
             s.environment.ground.elevation = ground->attribute_quantity("elevation", dim::length);
+        if (ground->attribute("slope")) {
+            s.environment.ground.slope = ground->attribute_quantity("slope", dim::angle);
+            if (!(std::abs(s.environment.ground.slope) < 0.5))
+                ground->fail("slope must be below about 28° (0.5 rad)");
+        }
+        if (ground->attribute("downhill"))
+            s.environment.ground.downhill = ground->attribute_quantity("downhill", dim::angle);
         if (const auto surface = ground->attribute("surface")) {
             const Surface* found = find_surface(*surface);
             if (!found) {

@@ -56,6 +56,14 @@ void Simulation::reset(const InitialConditions& ic, double start_time)
         const Vec3 air_ned(ic.true_airspeed * std::cos(heading), ic.true_airspeed * std::sin(heading), 0.0);
         vel_ned = air_ned + env_.wind.wind_ned(ic.position.h, &hints_[vehicle_->component_hints]);
     }
+    {
+        // Sloped ground: a plane through the point below the start, falling toward `downhill`.
+        const Ground& g = env_.ground;
+        ground_anchor_ecef_ = geodetic_to_ecef(planet, {ic.position.lat, ic.position.lon, g.elevation});
+        const Vec3 up_ned(std::sin(g.slope) * std::cos(g.downhill), std::sin(g.slope) * std::sin(g.downhill),
+                          -std::cos(g.slope));
+        ground_up_ecef_ = ecef2ned_m.transpose() * up_ned;
+    }
     const Vec3 omg_earth_bas = ecef2bas.col(2) * planet.omega;
     const Vec3 omg_bas = ic.rates_inertial ? ic.rates_bas : Vec3(ic.rates_bas + omg_earth_bas);
 
@@ -156,8 +164,16 @@ void Simulation::evaluate(const double* x, double* xdot, double t)
         const Vec3 wind_ned = env_.wind.wind_ned(geo.h, &hints_[vehicle_->component_hints]);
         view.vel_air_bas -= ecef2bas * (ned2ecef * wind_ned);
     }
-    if (local)
+    if (local) {
         view.ned2bas = ecef2bas * ned2ecef;
+        if (env_.ground.slope == 0.0) {
+            view.ground_up_bas = -view.ned2bas.col(2);
+            view.ground_distance = geo.h - env_.ground.elevation;
+        } else {
+            view.ground_up_bas = ecef2bas * ground_up_ecef_;
+            view.ground_distance = ground_up_ecef_.dot(r_ecef - ground_anchor_ecef_);
+        }
+    }
     view.omg_bas = omg_bas;
     view.omg_rel_bas = omg_rel_bas;
     view.ecef2bas = ecef2bas;

@@ -94,6 +94,8 @@ private:
     std::vector<double> signals_;
     std::vector<TableHint> hints_; // components' first, then the wind's three
     std::vector<SignalId> inputs_;
+    Vec3 ground_anchor_ecef_ = Vec3::Zero(); // a point of sloped ground
+    Vec3 ground_up_ecef_ = Vec3::Zero();     // its upward normal
     bool k1_valid_ = false;
     bool derived_valid_ = false;
 };
