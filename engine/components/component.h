@@ -46,6 +46,7 @@ struct ComponentIo {
     const double* x = nullptr;  // its continuous states
     double* xdot = nullptr;     // their derivatives, to be written
     TableHint* hints = nullptr; // its table interval hints
+    const double* z = nullptr;  // its discrete states, held through the step (see update_discrete)
     double* signals = nullptr;  // the signal array: a component writes only the signals it declared
 };
 
@@ -81,6 +82,19 @@ public:
     virtual bool has_mass() const { return false; }
     virtual void add_mass(const double* /*x*/, const double* /*signals*/, MassSum& /*sum*/) const {}
 
+    // Discrete-time parts (filters, integrators and controllers written as data) keep discrete states z.
+    // Within a step every evaluation sees z_n; once per step, before the RK4 stages, the simulation asks
+    // for z_{n+1} from z_n and the signals at the step's start (t_n), and installs it after the step.
+    virtual void update_discrete(double /*dt*/, const double* /*z*/, double* /*z_next*/,
+                                 const double* /*signals*/) const
+    {
+    }
+    virtual void initial_discrete(double* z) const
+    {
+        for (std::uint32_t i = 0; i < discrete_count; ++i)
+            z[i] = 0.0;
+    }
+
     // Writes the component's continuous states at the start of a run (zero unless overridden).
     virtual void initial_state(double* x) const
     {
@@ -95,6 +109,7 @@ public:
     // Offsets into the simulation's arrays, set by the builder.
     std::uint32_t state_offset = 0, state_count = 0;
     std::uint32_t hint_offset = 0, hint_count = 0;
+    std::uint32_t discrete_offset = 0, discrete_count = 0;
 
 protected:
     Component(std::string kind, std::string name, ForceGroup group)

@@ -29,6 +29,13 @@ std::uint32_t BuildContext::add_states(const std::vector<StateInfo>& states)
     return first;
 }
 
+std::uint32_t BuildContext::add_discrete_states(const std::vector<std::string>& names)
+{
+    const auto first = discrete_count();
+    discrete_names_.insert(discrete_names_.end(), names.begin(), names.end());
+    return first;
+}
+
 std::uint32_t BuildContext::add_hints(std::uint32_t count)
 {
     const auto first = hints_;

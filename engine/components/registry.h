@@ -34,6 +34,10 @@ public:
     };
     std::uint32_t add_states(const std::vector<StateInfo>& states);
     std::uint32_t add_hints(std::uint32_t count);
+    // Discrete states (see Component::update_discrete), named for save files and messages.
+    std::uint32_t add_discrete_states(const std::vector<std::string>& names);
+    std::uint32_t discrete_count() const { return static_cast<std::uint32_t>(discrete_names_.size()); }
+    const std::vector<std::string>& discrete_names() const { return discrete_names_; }
 
     // Asks for FlightView::ned2bas to be filled at every evaluation (landing gear needs the ground's normal).
     void require_local_frame() { local_frame_ = true; }
@@ -46,6 +50,7 @@ public:
 private:
     SignalCatalog& signals_;
     std::vector<StateInfo> states_;
+    std::vector<std::string> discrete_names_;
     std::uint32_t hints_ = 0;
     bool local_frame_ = false;
 };

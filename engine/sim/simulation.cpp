@@ -17,6 +17,8 @@ Simulation::Simulation(std::shared_ptr<const Vehicle> vehicle, Environment envir
     for (auto* v : {&x_, &k1_, &k2_, &k3_, &k4_, &stage_})
         v->assign(n, 0.0);
     signals_.assign(vehicle_->signals.size(), 0.0);
+    z_.assign(vehicle_->discrete_names.size(), 0.0);
+    z_next_ = z_;
     hints_.assign(vehicle_->component_hints + 3, 0);
     for (SignalId id = 0; id < vehicle_->signals.size(); ++id)
         if (vehicle_->signals.info(id).access == SignalAccess::input)
@@ -76,6 +78,8 @@ void Simulation::reset(const InitialConditions& ic, double start_time)
     omg = omg_bas;
     for (const auto& c : vehicle_->components)
         c->initial_state(&x_[rigid::count + c->state_offset]);
+    for (const auto& c : vehicle_->components)
+        c->initial_discrete(z_.data() + c->discrete_offset);
     for (const auto& [index, value] : ic.state_values)
         x_.at(rigid::count + index) = value;
     update_mass();
@@ -208,7 +212,7 @@ void Simulation::evaluate(const double* x, double* xdot, double t)
     Vec3 aero_for_bas = Vec3::Zero(), aero_mom_bas = Vec3::Zero();
     for (const auto& c : vehicle_->components) {
         ComponentIo io{x + rigid::count + c->state_offset, xdot + rigid::count + c->state_offset,
-                       hints_.data() + c->hint_offset, sig};
+                       hints_.data() + c->hint_offset, z_.data() + c->discrete_offset, sig};
         ForceMoment fm;
         c->evaluate(view, io, fm);
         for_bas += fm.for_bas;
@@ -261,6 +265,11 @@ bool Simulation::step()
     ensure_evaluated();
     const std::size_t n = x_.size();
     const double t = time(), h = dt_;
+    if (vehicle_->has_discrete)
+        for (const auto& c : vehicle_->components)
+            if (c->discrete_count)
+                c->update_discrete(h, z_.data() + c->discrete_offset, z_next_.data() + c->discrete_offset,
+                                   signals_.data());
     // Eq. 2.32-2.36 over the one state vector.
     for (std::size_t i = 0; i < n; ++i)
         stage_[i] = x_[i] + 0.5 * h * k1_[i];
@@ -285,6 +294,7 @@ bool Simulation::step()
         return false;
     }
     x_.swap(stage_);
+    z_.swap(z_next_);
     ++steps_;
     if (vehicle_->variable_mass)
         update_mass();

@@ -64,6 +64,7 @@ public:
     const Vehicle& vehicle() const { return *vehicle_; }
     const Environment& environment() const { return env_; }
     const std::vector<double>& state() const { return x_; }
+    const std::vector<double>& discrete_state() const { return z_; }
     const MassModel& mass_model() const { return mass_; }
     // Name of state i, for messages.
     std::string state_name(std::size_t i) const;
@@ -91,6 +92,7 @@ private:
     std::string failure_;
 
     std::vector<double> x_, k1_, k2_, k3_, k4_, stage_;
+    std::vector<double> z_, z_next_; // discrete states now and after this step
     std::vector<double> signals_;
     std::vector<TableHint> hints_; // components' first, then the wind's three
     std::vector<SignalId> inputs_;

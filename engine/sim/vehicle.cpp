@@ -58,11 +58,14 @@ std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, c
                     node.fail("a component named '" + name + "' already exists; give each a unique name");
             const auto states_before = ctx.state_count();
             const auto hints_before = ctx.hint_count();
+            const auto discrete_before = ctx.discrete_count();
             auto component = (*factory)(node, ctx);
             component->state_offset = states_before;
             component->state_count = ctx.state_count() - states_before;
             component->hint_offset = hints_before;
             component->hint_count = ctx.hint_count() - hints_before;
+            component->discrete_offset = discrete_before;
+            component->discrete_count = ctx.discrete_count() - discrete_before;
             vehicle->components.push_back(std::move(component));
         }
     }
@@ -70,6 +73,8 @@ std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, c
     vehicle->component_states = ctx.state_count();
     vehicle->component_hints = ctx.hint_count();
     vehicle->needs_local_frame = ctx.local_frame_required();
+    vehicle->discrete_names = ctx.discrete_names();
+    vehicle->has_discrete = !vehicle->discrete_names.empty();
     for (const auto& c : vehicle->components)
         vehicle->variable_mass = vehicle->variable_mass || c->has_mass();
     doc.check_all_used();

@@ -24,6 +24,8 @@ public:
     std::vector<BuildContext::StateInfo> component_state_info; // in state-vector order after the rigid body
     std::uint32_t component_states = 0;
     std::uint32_t component_hints = 0;
+    std::vector<std::string> discrete_names; // discrete states, in order
+    bool has_discrete = false;
     bool needs_local_frame = false; // some component reads FlightView::ned2bas
     bool variable_mass = false;     // some component adds mass
 };
