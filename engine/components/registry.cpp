@@ -18,7 +18,11 @@ SignalId BuildContext::read_signal(const XmlNode& where, const std::string& name
 {
     const auto id = signals_.find(name);
     if (!id)
-        where.fail(unknown_signal_message(signals_, name));
+        where.fail(unknown_signal_message(signals_, name) +
+                   "; a component reads only signals declared above it (core signals, <inputs>, earlier components)");
+    if (!signals_.info(*id).component_readable)
+        where.fail("signal '" + name + "' is computed after the components or only for outputs, so a component"
+                   " would read a stale value; aerodynamic terms use 'alpha', 'beta' and 'mach' directly");
     return *id;
 }
 

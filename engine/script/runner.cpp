@@ -57,8 +57,8 @@ RunResult run_scenario(const Scenario& s, Simulation& sim, const std::filesystem
             }
         }
         for (const auto& r : ramps) {
-            const double f = std::min(1.0, (t - r.start) / r.duration);
-            sim.set_input(r.signal, r.from + (r.to - r.from) * f);
+            const double f = (t - r.start) / r.duration;
+            sim.set_input(r.signal, f >= 1.0 ? r.to : r.from + (r.to - r.from) * f);
         }
         std::erase_if(ramps, [&](const ActiveRamp& r) { return t - r.start >= r.duration; });
 

@@ -170,9 +170,9 @@ OutputSpec read_output(const XmlNode& node, const Vehicle& vehicle, double step)
     }
     if (!(period > 0.0))
         node.fail("the output period must be positive");
-    out.every_steps = whole_steps(node, "the output period", period, step);
-    if (out.every_steps == 0)
+    if (period < step * (1.0 - 1e-9))
         node.fail("the output period is shorter than the step");
+    out.every_steps = whole_steps(node, "the output period", period, step);
 
     for (const auto& c : node.children("column")) {
         OutputColumn col;

@@ -5,7 +5,7 @@
 namespace kestrel {
 namespace {
 
-// The NASA check cases' sphere (NASA/TM-2015-218675): radius and μ of the spherical Earth.
+// The NASA check cases' sphere (NASA/TM-2015-218675): the radius of the spherical Earth (its μ is WGS-84's).
 constexpr double check_case_sphere_radius = 6371007.1809;
 
 bool read_bool(const XmlNode& node, const char* name, bool fallback)
@@ -41,9 +41,10 @@ Planet read_planet(const std::optional<XmlNode>& node)
     const double a = node->optional_child_quantity("equatorial_radius", dim::length)
                          .value_or(sphere ? check_case_sphere_radius : base.a);
     const double f = node->optional_child_quantity("flattening", dim::none).value_or(sphere ? 0.0 : base.f);
-    const double omega = rotating ? node->optional_child_quantity("rotation_rate", dim::angular_velocity)
-                                        .value_or(base.omega)
-                                  : 0.0;
+    const auto rate = node->optional_child_quantity("rotation_rate", dim::angular_velocity);
+    if (rate && !rotating)
+        node->required_child("rotation_rate").fail("a <rotation_rate> contradicts rotating=\"false\"");
+    const double omega = rotating ? rate.value_or(base.omega) : 0.0;
     const double mu = node->optional_child_quantity("gravitational_parameter", Dimension{3, 0, -2}, "m3/s2")
                           .value_or(base.mu);
     const double j2 = node->optional_child_quantity("j2", dim::none).value_or(base.j2);
@@ -61,7 +62,15 @@ StandardAtmosphere1976 read_atmosphere(const std::optional<XmlNode>& node)
     if (!node)
         return StandardAtmosphere1976{};
     node->choice_attribute("model", {"us1976"}, "us1976");
-    const double offset = node->optional_child_quantity("temperature_offset", dim::temperature, "K").value_or(0.0);
+    // A temperature difference: degC and degF count by their size, not their zero.
+    double offset = 0.0;
+    if (auto t = node->child("temperature_offset")) {
+        const Unit u = t->unit(dim::temperature, "K");
+        const auto v = parse_number(t->text());
+        if (!v)
+            t->fail("'" + t->text() + "' is not a number");
+        offset = *v * u.scale;
+    }
     try {
         return StandardAtmosphere1976(offset);
     } catch (const std::invalid_argument& e) {

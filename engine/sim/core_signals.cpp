@@ -50,7 +50,7 @@ CoreSignals declare_core_signals(SignalCatalog& c)
         s.eci[i] = add((std::string("position/eci-") + axes[i]).c_str(), dim::length,
                        "position in the Earth-centred inertial frame (coincides with ECEF at time 0)");
     for (int i = 0; i < 3; ++i)
-        s.ecef[i] = add((std::string("position/ecef-") + axes[i]).c_str(), dim::length, "position in ECEF (WGS-84)");
+        s.ecef[i] = add((std::string("position/ecef-") + axes[i]).c_str(), dim::length, "position in the Earth-centred, Earth-fixed frame");
     for (int i = 0; i < 3; ++i)
         s.vel_eci[i] = add((std::string("velocity/eci-") + axes[i]).c_str(), dim::velocity,
                            "velocity relative to inertial space, ECI axes");
@@ -68,6 +68,13 @@ CoreSignals declare_core_signals(SignalCatalog& c)
         s.wind_ned[i] = add((std::string("atmosphere/wind-") + ned[i]).c_str(), dim::velocity,
                             "wind velocity (air relative to the Earth), local NED axes");
     s.last_derived = s.wind_ned[2];
+    for (SignalId id = s.first_derived; id <= s.last_derived; ++id)
+        c.mutable_info(id).component_readable = false;
+    for (int i = 0; i < 3; ++i) {
+        c.mutable_info(s.aero_force[i]).component_readable = false;
+        c.mutable_info(s.aero_moment[i]).component_readable = false;
+    }
+    c.mutable_info(s.gravity).component_readable = false;
     return s;
 }
 

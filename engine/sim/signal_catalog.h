@@ -26,6 +26,9 @@ struct SignalInfo {
     SignalAccess access = SignalAccess::computed;
     double initial = 0.0; // SI
     std::string description;
+    // False for signals computed after the components (force totals, gravity) or only for outputs
+    // (Euler angles, ECI, …): a component reading them would see a stale value.
+    bool component_readable = true;
 };
 
 class SignalCatalog {
@@ -35,6 +38,7 @@ public:
 
     std::optional<SignalId> find(std::string_view name) const;
     const SignalInfo& info(SignalId id) const { return signals_[id]; }
+    SignalInfo& mutable_info(SignalId id) { return signals_[id]; }
     std::size_t size() const { return signals_.size(); }
     const std::vector<SignalInfo>& all() const { return signals_; }
 

@@ -7,6 +7,8 @@ void read_inputs(const XmlNode& node, SignalCatalog& signals)
 {
     for (const auto& s : node.children("signal")) {
         const std::string name = s.required_attribute("name");
+        if (name.find('/') == std::string::npos)
+            s.fail("input '" + name + "' needs a group, as in 'controls/" + name + "'");
         const auto unit_text = s.attribute("unit").value_or("");
         std::string why;
         const auto u = parse_unit(unit_text, &why);

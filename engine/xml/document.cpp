@@ -237,18 +237,17 @@ std::string XmlNode::choice_attribute(const char* name, const std::vector<std::s
     fail(std::string("attribute '") + name + "' is '" + *v + "'; expected one of " + list);
 }
 
-std::string XmlNode::text() const
-{
-    doc_->seen_[el_].text_read = true;
-    const char* t = el_->GetText();
-    return t ? std::string(trim(t)) : std::string();
-}
+std::string XmlNode::text() const { return std::string(trim(raw_text())); }
 
 std::string XmlNode::raw_text() const
 {
     doc_->seen_[el_].text_read = true;
-    const char* t = el_->GetText();
-    return t ? std::string(t) : std::string();
+    // Every text node, so that a comment between numbers does not cut the rest off.
+    std::string out;
+    for (const auto* n = el_->FirstChild(); n; n = n->NextSibling())
+        if (const auto* t = n->ToText())
+            out += t->Value();
+    return out;
 }
 
 Unit XmlNode::unit(const Dimension& expected, const char* default_unit) const
@@ -329,12 +328,13 @@ double XmlNode::attribute_quantity(const char* name, const Dimension& expected, 
     auto q = parse_quantity(text, &why);
     if (!q)
         fail(std::string("attribute '") + name + "': " + why);
-    // A bare number takes the default unit.
-    if (q->dim == dim::none && !(expected == dim::none)) {
+    // A bare number takes the default unit; without one it must say its unit.
+    const auto bare = parse_number(text);
+    if (bare && !(expected == dim::none)) {
         if (!default_unit)
             fail(std::string("attribute '") + name + "' = '" + text + "' needs a unit of " + describe(expected));
         const auto u = parse_unit(default_unit);
-        q = Quantity{*parse_number(text) * u->scale + u->offset, u->dim};
+        q = Quantity{*bare * u->scale + u->offset, u->dim};
     }
     if (!(q->dim == expected))
         fail(std::string("attribute '") + name + "' = '" + text + "' is " + with_article(describe(q->dim)) +

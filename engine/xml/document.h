@@ -101,7 +101,8 @@ public:
     std::vector<double> quantities(const Dimension& expected, const char* default_unit = nullptr,
                                    std::size_t count = 0) const;
     Eigen::Vector3d vector3(const Dimension& expected, const char* default_unit = nullptr) const;
-    // An attribute holding "55 kt" or "3" (then in `default_unit`, or SI when none).
+    // An attribute holding "55 kt", or a bare "3" in `default_unit` (with no default unit a bare number
+    // is accepted only for a dimensionless quantity).
     double attribute_quantity(const char* name, const Dimension& expected, const char* default_unit = nullptr) const;
 
     // The unit named by this element's `unit` attribute (or `default_unit`), checked against `expected`.

@@ -42,7 +42,7 @@ LoadedTable read_table(const XmlNode& table,
     for (const auto& node : axis_nodes) {
         const std::string of = node.required_attribute("of");
         const Dimension d = axis_dimension(node, of);
-        auto p = node.quantities(d, nullptr);
+        auto p = node.quantities(d, d == dim::angle ? "rad" : nullptr);
         if (p.empty())
             node.fail("empty <breakpoints>: expected at least one number");
         try {
@@ -62,7 +62,14 @@ LoadedTable read_table(const XmlNode& table,
     for (std::size_t i = 0; i + 1 < points.size(); ++i)
         rows *= points[i].size();
 
-    const auto lines = value_lines(values);
+    auto lines = value_lines(values);
+    // A 1-D table has one row; it may be written over several lines.
+    if (points.size() == 1 && lines.size() > 1) {
+        std::string joined;
+        for (const auto& l : lines)
+            joined += l.second + " ";
+        lines = {{lines.front().first, joined}};
+    }
     if (lines.empty())
         values.fail("empty table: expected " + std::to_string(rows * columns) + " values");
     if (lines.size() != rows)

@@ -270,6 +270,8 @@ std::string si_unit_name(const Dimension& d)
         return "N*m";
     if (d == dim::power)
         return "W";
+    if (d == dim::dynamic_viscosity)
+        return "Pa*s";
     return base_units(d);
 }
 

@@ -60,7 +60,7 @@ const BadInput k_cases[] = {
     {"breakpoint_unit_wrong_dimension", "script.xml", "aircraft.xml", 32, "unit 'ft' is a unit of length; expected a unit of angle"},
     {"moment_without_chord", "script.xml", "aircraft.xml", 40, "a <pitch> coefficient needs a positive <chord>"},
     {"unknown_component", "script.xml", "aircraft.xml", 46, "unknown component <engine>"},
-    {"input_redefines_core_signal", "script.xml", "aircraft.xml", 17, "signal 'time' is defined twice"},
+    {"input_redefines_core_signal", "script.xml", "aircraft.xml", 17, "signal 'position/height' is defined twice"},
     {"negative_mass", "script.xml", "aircraft.xml", 6, "<total>: mass must be positive"},
     {"zero_mass", "script.xml", "aircraft.xml", 6, "<total>: mass must be positive"},
     {"inertia_not_positive_definite", "script.xml", "aircraft.xml", 8, "inertia tensor is not positive definite"},

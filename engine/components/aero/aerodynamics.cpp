@@ -45,6 +45,12 @@ public:
                     c->fail(std::string("a <") + moment_names[i] + "> coefficient needs a positive <" +
                             (i == 1 ? "chord" : "span") + "> in this <aerodynamics>");
             }
+        // p·b/2V and r·b/2V need the span, q·c/2V the chord, wherever a damping term stands.
+        for (const auto* c : {&force_[0], &force_[1], &force_[2], &moment_[0], &moment_[1], &moment_[2]})
+            for (const auto& t : c->terms)
+                if (t.kind == CoefficientTerm::Kind::damping && !((t.rate_axis == 1 ? chord_ : span_) > 0.0))
+                    node.fail(std::string("a <damping rate=\"") + "pqr"[t.rate_axis] + "\"> term needs a positive <" +
+                              (t.rate_axis == 1 ? "chord" : "span") + "> in this <aerodynamics>");
         for (const auto* c : {&force_[0], &force_[1], &force_[2], &moment_[0], &moment_[1], &moment_[2]}) {
             need_alpha_ = need_alpha_ || c->uses(CoefficientVariable::Kind::alpha);
             need_beta_ = need_beta_ || c->uses(CoefficientVariable::Kind::beta);

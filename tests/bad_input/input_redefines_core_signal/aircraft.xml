@@ -14,7 +14,7 @@
   </mass>
   <inputs>
     <signal name="controls/elevator" unit="deg" initial="0 deg" description="elevator deflection"/>
-    <signal name="time" unit="s"/>
+    <signal name="position/height" unit="s"/>
   </inputs>
   <components>
     <aerodynamics name="body" axes="wind">
