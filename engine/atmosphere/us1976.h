@@ -49,6 +49,9 @@ public:
     static constexpr double R_star = 8314.32;          // universal gas constant [J/(kmol K)]
     static constexpr double M0 = 28.9644;              // sea-level molecular weight [kg/kmol]
     static constexpr double p0 = 101325.0;             // sea-level pressure [Pa]
+    static constexpr double T0 = 288.15;               // sea-level temperature [K]
+    // ρ0 = p0·M0/(R*·T0) = 1.2250 kg/m³ (eq. 2.41 at sea level).
+    static constexpr double sea_level_density = p0 * M0 / (R_star * T0);
     static constexpr double gamma = 1.4;               // ratio of specific heats [-]
     static constexpr double beta_s = 1.458e-6;         // Sutherland constant [kg/(m s K^0.5)]
     static constexpr double sutherland_S = 110.4;      // Sutherland temperature [K]

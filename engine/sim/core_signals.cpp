@@ -10,6 +10,7 @@ CoreSignals declare_core_signals(SignalCatalog& c)
     CoreSignals s{};
     s.time = add("time", dim::time, "simulated time since the start");
     s.height = add("position/height", dim::length, "geometric height above the ellipsoid (or sphere)");
+    s.height_agl = add("position/height-agl", dim::length, "height of the body reference point above the ground");
     s.u = add("velocity/u", dim::velocity, "velocity relative to the Earth along body x");
     s.v = add("velocity/v", dim::velocity, "velocity relative to the Earth along body y");
     s.w = add("velocity/w", dim::velocity, "velocity relative to the Earth along body z");
@@ -62,6 +63,10 @@ CoreSignals declare_core_signals(SignalCatalog& c)
     s.pitch = add("attitude/pitch", dim::angle, "Euler pitch angle Θ from local NED");
     s.yaw = add("attitude/yaw", dim::angle, "Euler yaw angle Ψ (true heading) from local NED");
     s.climb_rate = add("velocity/climb-rate", dim::velocity, "rate of change of the height above the ellipsoid");
+    s.calibrated_airspeed = add("velocity/calibrated-airspeed", dim::velocity,
+                                "calibrated airspeed from the impact pressure (no position error: also the indicated)");
+    s.equivalent_airspeed = add("velocity/equivalent-airspeed", dim::velocity, "true airspeed times sqrt(rho/rho0)");
+    s.ground_speed = add("velocity/ground-speed", dim::velocity, "horizontal speed relative to the Earth");
     s.alpha = add("aero/alpha", dim::angle, "angle of attack atan2(w, u) of the air-relative velocity");
     s.beta = add("aero/beta", dim::angle, "sideslip angle asin(v / V) of the air-relative velocity");
     for (int i = 0; i < 3; ++i)

@@ -10,6 +10,7 @@ struct CoreSignals {
     SignalId time;
     // Written at every evaluation: what the dynamics needs anyway.
     SignalId height;
+    SignalId height_agl;                // above the ground, vertically
     SignalId u, v, w;                   // velocity relative to the Earth, body axes
     SignalId p, q, r;                   // body rates relative to the Earth
     SignalId p_inertial, q_inertial, r_inertial;
@@ -24,6 +25,7 @@ struct CoreSignals {
     SignalId eci[3], ecef[3], vel_eci[3], vel_ned[3];
     SignalId roll, pitch, yaw;
     SignalId climb_rate;
+    SignalId calibrated_airspeed, equivalent_airspeed, ground_speed;
     SignalId alpha, beta;
     SignalId wind_ned[3];
     SignalId first_derived;             // every signal from this id up to last_derived is derived

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "atmosphere/airspeed.h"
+
 namespace kestrel {
 
 Simulation::Simulation(std::shared_ptr<const Vehicle> vehicle, Environment environment, double step)
@@ -192,6 +194,7 @@ void Simulation::evaluate(const double* x, double* xdot, double t)
 
     sig[cs.time] = t;
     sig[cs.height] = geo.h;
+    sig[cs.height_agl] = view.height_agl;
     for (int i = 0; i < 3; ++i) {
         sig[(&cs.u)[i]] = vel_bas[i];
         sig[(&cs.p)[i]] = omg_rel_bas[i];
@@ -353,6 +356,10 @@ void Simulation::refresh_derived()
     sig[cs.pitch] = euler.pitch;
     sig[cs.yaw] = euler.yaw;
     sig[cs.climb_rate] = -vel_ned.z();
+    sig[cs.ground_speed] = std::hypot(vel_ned.x(), vel_ned.y());
+    sig[cs.calibrated_airspeed] = calibrated_airspeed(sig[cs.mach], sig[cs.pressure]);
+    sig[cs.equivalent_airspeed] =
+        sig[cs.true_airspeed] * std::sqrt(sig[cs.density] / StandardAtmosphere1976::sea_level_density);
     sig[cs.alpha] = angle_of_attack(angles);
     sig[cs.beta] = sideslip_angle(angles);
     derived_valid_ = true;

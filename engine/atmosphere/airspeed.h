@@ -1,0 +1,33 @@
+// Calibrated airspeed: the speed at which sea-level standard air gives the impact pressure the pitot
+// tube measures (isentropic below Mach 1, Rayleigh's pitot formula above). No position error is
+// modelled, so this is also the indicated airspeed.
+#pragma once
+
+#include "atmosphere/us1976.h"
+
+#include <cmath>
+
+namespace kestrel {
+
+// Impact pressure q_c = p_t − p for a Mach number and static pressure (γ = 1.4).
+inline double impact_pressure(double mach, double pressure)
+{
+    const double m2 = mach * mach;
+    if (mach < 1.0)
+        return pressure * (std::pow(1.0 + 0.2 * m2, 3.5) - 1.0);
+    // Behind a normal shock: p_t2/p = (1.2 M²)^3.5 · (6 / (7M² − 1))^2.5.
+    return pressure * (std::pow(1.2 * m2, 3.5) * std::pow(6.0 / (7.0 * m2 - 1.0), 2.5) - 1.0);
+}
+
+inline double calibrated_airspeed(double mach, double pressure)
+{
+    using Atm = StandardAtmosphere1976;
+    const double a0 = std::sqrt(Atm::gamma * Atm::R_star * Atm::T0 / Atm::M0); // 340.29 m/s (eq. 2.42)
+    const double qc = impact_pressure(mach, pressure);
+    const double ratio = qc / Atm::p0;
+    // Invert the subsonic relation; above CAS = a0 it is where the supersonic branch would be needed,
+    // far beyond any aircraft this engine models today.
+    return a0 * std::sqrt(5.0 * (std::pow(ratio + 1.0, 2.0 / 7.0) - 1.0));
+}
+
+} // namespace kestrel
