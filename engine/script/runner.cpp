@@ -3,19 +3,154 @@
 #include "script/csv_writer.h"
 
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <ostream>
 
 namespace kestrel {
 namespace {
 
-struct ActiveRamp {
-    SignalId signal;
-    double from, to, start, duration;
+// A ramp or an exponential approach in progress on one target.
+struct Motion {
+    ValueRef target;
+    bool ramp = true;
+    double from = 0.0, to = 0.0, start = 0.0, duration = 0.0; // duration: the time constant of an approach
+};
+
+struct EventState {
+    bool fired = false;     // a once-only event that has fired
+    bool was_true = false;  // the condition at the previous step (repeating events fire on its rise)
+    double pending = std::numeric_limits<double>::quiet_NaN(); // time its delayed actions are due
 };
 
 // Half a step: an event is due at the first step whose time has reached it.
 bool due(double event_time, double now, double step) { return event_time <= now + 0.5 * step; }
+
+class Runner {
+public:
+    Runner(const Scenario& s, Simulation& sim, std::ostream* log) : s_(s), sim_(sim), log_(log)
+    {
+        for (const auto& v : s.variables)
+            vars_.push_back(v.initial);
+        events_.resize(s.events.size());
+        std::size_t capacity = 0;
+        for (const auto& e : s.events)
+            capacity += e.actions.size();
+        motions_.reserve(capacity);
+    }
+
+    double value(const ValueRef& r)
+    {
+        switch (r.kind) {
+        case ValueRef::Kind::signal: return sim_.signal(r.index);
+        case ValueRef::Kind::variable: return vars_[r.index];
+        case ValueRef::Kind::constant: return r.value;
+        }
+        return 0.0;
+    }
+
+    // Fires what is due at the current time; returns false once an action or <end when> stops the run.
+    bool events()
+    {
+        const double t = sim_.time();
+        for (std::size_t i = 0; i < s_.events.size(); ++i) {
+            const EventSpec& e = s_.events[i];
+            EventState& st = events_[i];
+            bool trigger = false;
+            if (e.time) {
+                trigger = !st.fired && due(*e.time, t, s_.step);
+            } else {
+                const bool now = e.when->evaluate([this](const ValueRef& r) { return value(r); });
+                trigger = now && !st.was_true && !(st.fired && !e.repeat);
+                st.was_true = now;
+            }
+            if (trigger) {
+                st.fired = true;
+                if (std::isnan(st.pending)) // a trigger while actions wait is absorbed
+                    st.pending = t + e.delay;
+            }
+            if (!std::isnan(st.pending) && due(st.pending, t, s_.step)) {
+                st.pending = std::numeric_limits<double>::quiet_NaN();
+                if (log_)
+                    *log_ << "t = " << t << " s: event '" << e.name << "'"
+                          << (e.when ? " (" + e.when->text() + ")" : std::string()) << "\n";
+                if (!act(e))
+                    return false;
+            }
+        }
+        advance_motions(t);
+        if (s_.end_when && s_.end_when->evaluate([this](const ValueRef& r) { return value(r); })) {
+            if (log_)
+                *log_ << "t = " << t << " s: end (" << s_.end_when->text() << ")\n";
+            return false;
+        }
+        return true;
+    }
+
+private:
+    void write(const ValueRef& target, double v)
+    {
+        if (target.kind == ValueRef::Kind::signal)
+            sim_.set_input(target.index, v);
+        else
+            vars_[target.index] = v;
+    }
+
+    bool act(const EventSpec& e)
+    {
+        const double t = sim_.time();
+        for (const auto& a : e.actions) {
+            if (a.kind == EventAction::Kind::end) {
+                if (log_)
+                    *log_ << "t = " << t << " s: end (event '" << e.name << "')\n";
+                return false;
+            }
+            if (a.kind == EventAction::Kind::notify) {
+                if (log_) {
+                    *log_ << "t = " << t << " s: " << (a.message.empty() ? e.name : a.message);
+                    for (const auto& c : a.shown)
+                        *log_ << "  " << c.header << " = " << from_si(sim_.signal(c.signal), c.unit);
+                    *log_ << "\n";
+                }
+                continue;
+            }
+            // A new action on a target replaces a ramp or approach still running on it.
+            std::erase_if(motions_, [&](const Motion& m) {
+                return m.target.kind == a.target.kind && m.target.index == a.target.index;
+            });
+            switch (a.kind) {
+            case EventAction::Kind::set: write(a.target, a.value); break;
+            case EventAction::Kind::increment: write(a.target, value(a.target) + a.value); break;
+            case EventAction::Kind::ramp: motions_.push_back({a.target, true, value(a.target), a.value, t, a.duration}); break;
+            case EventAction::Kind::approach:
+                motions_.push_back({a.target, false, value(a.target), a.value, t, a.duration});
+                break;
+            default: break;
+            }
+        }
+        return true;
+    }
+
+    void advance_motions(double t)
+    {
+        for (const auto& m : motions_) {
+            const double f = (t - m.start) / m.duration;
+            if (m.ramp)
+                write(m.target, f >= 1.0 ? m.to : m.from + (m.to - m.from) * f);
+            else // exponential approach: the gap shrinks by e^{-Δt/τ}
+                write(m.target, m.to + (m.from - m.to) * std::exp(-f));
+        }
+        std::erase_if(motions_, [&](const Motion& m) { return m.ramp && t - m.start >= m.duration; });
+    }
+
+    const Scenario& s_;
+    Simulation& sim_;
+    std::ostream* log_;
+    std::vector<double> vars_;
+    std::vector<EventState> events_;
+    std::vector<Motion> motions_;
+};
 
 } // namespace
 
@@ -34,44 +169,20 @@ RunResult run_scenario(const Scenario& s, Simulation& sim, const std::filesystem
         writers.back()->open(out_dir / o.file, header);
     }
 
-    std::size_t ramp_capacity = 0;
-    for (const auto& e : s.events)
-        ramp_capacity += e.actions.size();
-    std::vector<ActiveRamp> ramps;
-    ramps.reserve(ramp_capacity);
-    std::size_t next_event = 0;
-
+    Runner runner(s, sim, log);
     for (std::uint64_t n = 0;; ++n) {
-        const double t = sim.time();
-        while (next_event < s.events.size() && due(s.events[next_event].time, t, s.step)) {
-            const EventSpec& e = s.events[next_event++];
-            if (log)
-                *log << "t = " << t << " s: event '" << e.name << "'\n";
-            for (const auto& a : e.actions) {
-                // A new action on a signal replaces a ramp still running on it.
-                std::erase_if(ramps, [&](const ActiveRamp& r) { return r.signal == a.signal; });
-                if (a.kind == EventAction::Kind::set)
-                    sim.set_input(a.signal, a.value);
-                else
-                    ramps.push_back({a.signal, sim.signal(a.signal), a.value, t, a.duration});
-            }
-        }
-        for (const auto& r : ramps) {
-            const double f = (t - r.start) / r.duration;
-            sim.set_input(r.signal, f >= 1.0 ? r.to : r.from + (r.to - r.from) * f);
-        }
-        std::erase_if(ramps, [&](const ActiveRamp& r) { return t - r.start >= r.duration; });
-
+        const bool go_on = runner.events();
+        const bool last = !go_on || n == s.step_count;
         for (std::size_t i = 0; i < s.outputs.size(); ++i) {
             const OutputSpec& o = s.outputs[i];
-            if (n % o.every_steps != 0 && n != s.step_count)
+            if (n % o.every_steps != 0 && !last)
                 continue;
             CsvWriter& w = *writers[i];
             for (const auto& c : o.columns)
                 w.value(from_si(sim.signal(c.signal), c.unit));
             w.end_row();
         }
-        if (n == s.step_count)
+        if (last)
             break;
         if (!sim.step()) {
             result.failure = sim.failure();

@@ -2,6 +2,7 @@
 // events and the outputs, every signal already resolved to its slot.
 #pragma once
 
+#include "script/condition.h"
 #include "sim/environment.h"
 #include "sim/initial_conditions.h"
 #include "sim/vehicle.h"
@@ -9,6 +10,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,16 +30,28 @@ struct OutputSpec {
 };
 
 struct EventAction {
-    enum class Kind { set, ramp } kind = Kind::set;
-    SignalId signal = 0;
-    double value = 0.0;    // SI; the target of a ramp
-    double duration = 0.0; // ramp
+    enum class Kind { set, ramp, approach, increment, notify, end } kind = Kind::set;
+    ValueRef target;          // an input signal or a script variable (set, ramp, approach, increment)
+    double value = 0.0;       // SI: the value set, a ramp's or an approach's target, the increment
+    double duration = 0.0;    // ramp: its duration; approach: its time constant [s]
+    std::string message;      // notify
+    std::vector<OutputColumn> shown; // notify: signals printed with the message
 };
 
 struct EventSpec {
     std::string name;
-    double time = 0.0;
+    int line = 0;
+    std::optional<double> time;     // fires at the first step whose time reaches it …
+    std::optional<Condition> when;  // … or when this becomes true
+    bool repeat = false;            // each time the condition becomes true, not only the first
+    double delay = 0.0;             // [s] between the trigger and the actions
     std::vector<EventAction> actions;
+};
+
+struct VariableSpec {
+    std::string name;
+    Dimension dim;
+    double initial = 0.0; // SI
 };
 
 struct Scenario {
@@ -49,7 +63,9 @@ struct Scenario {
     double start_time = 0.0;
     double step = 0.01;
     std::uint64_t step_count = 0; // steps from start to end
-    std::vector<EventSpec> events; // in time order
+    std::vector<VariableSpec> variables;
+    std::vector<EventSpec> events;       // in file order
+    std::optional<Condition> end_when;   // <end when="…"/>: stops the run, successfully
     std::vector<OutputSpec> outputs;
     std::vector<std::string> notes; // resolved paths and other facts the run log shows
     double end_time() const { return start_time + static_cast<double>(step_count) * step; }

@@ -1,5 +1,6 @@
 #include "components/registry.h"
 #include "script/scenario.h"
+#include "script/event_reader.h"
 #include "script/world_reader.h"
 
 #include <algorithm>
@@ -107,39 +108,6 @@ SignalId resolve(const XmlNode& where, const Vehicle& vehicle, const std::string
     if (!id)
         where.fail(unknown_signal_message(vehicle.signals, name));
     return *id;
-}
-
-EventSpec read_event(const XmlNode& node, const Vehicle& vehicle)
-{
-    EventSpec e;
-    e.name = node.attribute("name").value_or("event at line " + std::to_string(node.line()));
-    e.time = node.attribute_quantity("time", dim::time);
-    for (const auto& a : node.all_children()) {
-        EventAction act;
-        const std::string kind(a.name());
-        if (kind != "set" && kind != "ramp")
-            a.fail("unknown action <" + kind + ">; expected <set> or <ramp>");
-        const std::string signal = a.required_attribute("signal");
-        act.signal = resolve(a, vehicle, signal);
-        const SignalInfo& info = vehicle.signals.info(act.signal);
-        if (info.access != SignalAccess::input)
-            a.fail("signal '" + signal + "' is computed by the engine and cannot be set; inputs are declared in the"
-                                         " aircraft's <inputs>");
-        if (kind == "set") {
-            act.kind = EventAction::Kind::set;
-            act.value = a.attribute_quantity("value", info.dim);
-        } else {
-            act.kind = EventAction::Kind::ramp;
-            act.value = a.attribute_quantity("to", info.dim);
-            act.duration = a.attribute_quantity("duration", dim::time);
-            if (!(act.duration > 0.0))
-                a.fail("a ramp's duration must be positive");
-        }
-        e.actions.push_back(act);
-    }
-    if (e.actions.empty())
-        node.fail("an <event> needs at least one action (<set> or <ramp>)");
-    return e;
 }
 
 OutputSpec read_output(const XmlNode& node, const Vehicle& vehicle, double step)
@@ -268,13 +236,16 @@ Scenario load_scenario(const std::filesystem::path& path, const Registry& regist
         run.fail("end (" + run.required_attribute("end") + ") must come after the start");
     s.step_count = whole_steps(run, "the run from start to end", end - s.start_time, s.step);
 
+    s.variables = read_variables(root, *s.vehicle);
     for (const auto& e : root.children("event")) {
-        s.events.push_back(read_event(e, *s.vehicle));
-        if (s.events.back().time > end + 0.5 * s.step || s.events.back().time < s.start_time - 0.5 * s.step)
+        s.events.push_back(read_event(e, *s.vehicle, s.variables));
+        const auto& t = s.events.back().time;
+        if (t && (*t > end + 0.5 * s.step || *t < s.start_time - 0.5 * s.step))
             e.fail("event time " + e.required_attribute("time") + " lies outside the run (" + number(s.start_time) +
                    " s to " + number(end) + " s)");
     }
-    std::stable_sort(s.events.begin(), s.events.end(), [](auto& a, auto& b) { return a.time < b.time; });
+    if (auto e = root.child("end"))
+        s.end_when = read_condition(*e, "when", make_resolver(*s.vehicle, s.variables));
     for (const auto& o : root.children("output")) {
         s.outputs.push_back(read_output(o, *s.vehicle, s.step));
         for (std::size_t i = 0; i + 1 < s.outputs.size(); ++i)

@@ -6,6 +6,7 @@
 #include "script/runner.h"
 #include "script/scenario.h"
 #include "sim/simulation.h"
+#include "temp_files.h"
 
 #include <atomic>
 #include <chrono>
@@ -19,28 +20,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir {
-    fs::path path;
-    explicit TempDir(const std::string& tag)
-    {
-        static std::atomic<int> counter{0};
-        const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-        path = fs::temp_directory_path() /
-               ("kestrel-run-" + tag + "-" + std::to_string(stamp) + "-" + std::to_string(counter++));
-        fs::create_directories(path);
-    }
-    ~TempDir()
-    {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-};
-
-fs::path write_file(const fs::path& path, const std::string& text)
-{
-    std::ofstream(path, std::ios::binary) << text;
-    return path;
-}
+using kestrel::test::TempDir;
+using kestrel::test::write_file;
 
 // A 10 kg ball with one input, test/x, which scales its drag coefficient.
 const char* const aircraft_xml = R"(<?xml version="1.0"?>

@@ -1,0 +1,176 @@
+// The script language: conditions with units, once and repeating events, delays, approach,
+// increment, notify and <end when>.
+#include "io/csv_read.h"
+#include "script/event_reader.h"
+#include "script/runner.h"
+#include "temp_files.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <sstream>
+
+using namespace kestrel;
+using kestrel::test::TempDir;
+using kestrel::test::write_file;
+
+namespace {
+
+const char* const aircraft_xml = R"x(<?xml version="1.0"?>
+<aircraft name="event test body">
+  <mass><total unit="kg">10</total><inertia unit="kg*m2"><ixx>1</ixx><iyy>1</iyy><izz>1</izz></inertia></mass>
+  <inputs>
+    <signal name="test/u" unit=""/>
+    <signal name="test/count" unit=""/>
+    <signal name="test/speed" unit="m/s"/>
+  </inputs>
+</aircraft>
+)x";
+
+// A script around `body` (events and the like), writing test/u, test/count and test/speed every step.
+std::string script(const std::string& body, const std::string& end = "3 s")
+{
+    return R"x(<?xml version="1.0"?>
+<script name="event test">
+  <aircraft file="aircraft.xml"/>
+  <planet model="sphere" gravity="central" rotating="false"><gravitational_parameter unit="m3/s2">0</gravitational_parameter></planet>
+  <initial><height unit="m">1000</height></initial>
+  <run step="0.01 s" end=")x" + end + R"x("/>
+)x" + body + R"x(
+  <output file="out.csv">
+    <column signal="time" header="t"/>
+    <column signal="test/u" header="u"/>
+    <column signal="test/count" header="count"/>
+    <column signal="test/speed" unit="kt" header="speed_kt"/>
+  </output>
+</script>
+)x";
+}
+
+struct Flown {
+    CsvTable table;
+    std::string log;
+    RunResult result;
+    double at(const char* column, double t) const
+    {
+        const auto& time = table.columns[0];
+        const auto& col = table.columns[*table.find(column)];
+        for (std::size_t i = 0; i < time.size(); ++i)
+            if (std::abs(time[i] - t) < 1e-9)
+                return col[i];
+        FAIL("no row at t = " << t);
+        return 0.0;
+    }
+};
+
+Flown fly(const std::string& body, const std::string& end = "3 s")
+{
+    TempDir dir("events");
+    write_file(dir.path / "aircraft.xml", aircraft_xml);
+    const auto path = write_file(dir.path / "script.xml", script(body, end));
+    const Scenario s = load_scenario(path);
+    std::ostringstream log;
+    Flown f;
+    f.result = run_scenario(s, dir.path / "out", &log);
+    f.log = log.str();
+    f.table = read_csv(dir.path / "out" / "out.csv");
+    return f;
+}
+
+std::string load_error(const std::string& body)
+{
+    TempDir dir("events-bad");
+    write_file(dir.path / "aircraft.xml", aircraft_xml);
+    const auto path = write_file(dir.path / "script.xml", script(body));
+    try {
+        load_scenario(path);
+    } catch (const LoadError& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+} // namespace
+
+TEST_CASE("a once-only event fires the first time its condition holds, a repeating one at every rise", "[events]")
+{
+    const auto f = fly(R"x(
+  <event time="0.5 s"><set signal="test/u" value="1"/></event>
+  <event time="1.0 s"><set signal="test/u" value="0"/></event>
+  <event time="1.5 s"><set signal="test/u" value="1"/></event>
+  <event name="each rise" when="test/u > 0.5" repeat="true"><increment signal="test/count" by="1"/></event>
+  <event name="first rise" when="test/u > 0.5"><increment signal="test/count" by="100"/></event>)x");
+    REQUIRE(f.result.ok);
+    CHECK(f.at("count", 0.49) == 0.0);
+    CHECK(f.at("count", 0.5) == 101.0);
+    CHECK(f.at("count", 1.2) == 101.0);
+    CHECK(f.at("count", 1.5) == 102.0);
+    CHECK(f.at("count", 3.0) == 102.0);
+    CHECK(f.log.find("event 'each rise' (test/u > 0.5)") != std::string::npos);
+}
+
+TEST_CASE("conditions join comparisons with and, or, not and parentheses, with units", "[events]")
+{
+    const auto f = fly(R"x(
+  <event time="0 s"><ramp signal="test/speed" to="100 kt" duration="2 s"/></event>
+  <event when="test/speed >= 50 kt and not (time &lt; 1.5 s or test/u > 0)"><set signal="test/u" value="7"/></event>)x");
+    REQUIRE(f.result.ok);
+    // The speed passes 50 kt at 1 s, but the time clause holds the event until 1.5 s.
+    CHECK(f.at("u", 1.49) == 0.0);
+    CHECK(f.at("u", 1.5) == 7.0);
+    CHECK(f.at("speed_kt", 1.0) == Approx(50.0).epsilon(1e-12));
+}
+
+TEST_CASE("a delay holds an event's actions for the stated time after the trigger", "[events]")
+{
+    const auto f = fly(R"x(<event when="time >= 1 s" delay="0.5 s"><set signal="test/u" value="3"/></event>)x");
+    CHECK(f.at("u", 1.49) == 0.0);
+    CHECK(f.at("u", 1.5) == 3.0);
+}
+
+TEST_CASE("an approach closes the gap by e^(-t/tau), an increment adds, a set replaces a running approach", "[events]")
+{
+    const auto f = fly(R"x(
+  <event time="0 s"><approach signal="test/u" to="2" time_constant="0.5 s"/></event>
+  <event time="2 s"><set signal="test/u" value="-1"/></event>
+  <event time="2.5 s"><increment signal="test/u" by="0.25"/></event>)x");
+    for (double t : {0.1, 0.5, 1.0, 1.99})
+        CHECK(f.at("u", t) == Approx(2.0 * (1.0 - std::exp(-t / 0.5))).epsilon(1e-12));
+    CHECK(f.at("u", 2.2) == -1.0);
+    CHECK(f.at("u", 3.0) == -0.75);
+}
+
+TEST_CASE("end when stops the run successfully, with the last row at that time", "[events]")
+{
+    const auto f = fly(R"x(
+  <variable name="phase" value="0"/>
+  <event time="1 s"><set signal="phase" value="2"/><notify message="phase two"><signal name="test/u"/></notify></event>
+  <end when="phase >= 2 and time >= 1.25 s"/>)x");
+    REQUIRE(f.result.ok);
+    CHECK(f.table.columns[0].back() == Approx(1.25).epsilon(1e-12));
+    CHECK(f.log.find("phase two  test/u = 0") != std::string::npos);
+    CHECK(f.log.find("end (phase >= 2 and time >= 1.25 s)") != std::string::npos);
+}
+
+TEST_CASE("bad conditions and actions are located load errors", "[events]")
+{
+    CHECK_THAT(load_error(R"x(<event when="test/speed > 3 ft"><set signal="test/u" value="1"/></event>)x"),
+               Catch::Contains("cannot compare velocity with length"));
+    CHECK_THAT(load_error(R"x(<event when="test/speed > 3"><set signal="test/u" value="1"/></event>)x"),
+               Catch::Contains("write the constant with a unit"));
+    CHECK_THAT(load_error(R"x(<event when="test/sped > 3 kt"><set signal="test/u" value="1"/></event>)x"),
+               Catch::Contains("unknown signal 'test/sped'"));
+    CHECK_THAT(load_error(R"x(<event when="(test/u > 1"><set signal="test/u" value="1"/></event>)x"),
+               Catch::Contains("missing ')'"));
+    CHECK_THAT(load_error(R"x(<event when="test/u"><set signal="test/u" value="1"/></event>)x"),
+               Catch::Contains("expected a comparison"));
+    CHECK_THAT(load_error(R"x(<event time="1 s" when="test/u > 1"><set signal="test/u" value="1"/></event>)x"),
+               Catch::Contains("either time"));
+    CHECK_THAT(load_error(R"x(<event when="test/u > 1"><set signal="nosuch" value="1"/></event>)x"),
+               Catch::Contains("neither a signal"));
+    CHECK_THAT(load_error(R"x(<event when="test/u > 1"><approach signal="test/u" to="1" time_constant="0 s"/></event>)x"),
+               Catch::Contains("time_constant must be positive"));
+    CHECK_THAT(load_error(R"x(<variable name="a/b"/>)x"), Catch::Contains("may not contain '/'"));
+    CHECK_THAT(load_error(R"x(<event when="test/u > 1"><set signal="position/height" value="1 m"/></event>)x"),
+               Catch::Contains("cannot be set"));
+}
