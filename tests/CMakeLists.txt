@@ -1,9 +1,10 @@
 find_package(Catch2 2 REQUIRED)
+find_package(Threads REQUIRED)
 include(Catch)
 
 file(GLOB KESTREL_UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(kestrel_tests ${KESTREL_UNIT_SOURCES})
-target_link_libraries(kestrel_tests PRIVATE kestrel_engine Catch2::Catch2)
+target_link_libraries(kestrel_tests PRIVATE kestrel_engine Catch2::Catch2 Threads::Threads)
 target_compile_definitions(kestrel_tests PRIVATE
   KESTREL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   KESTREL_DEFAULT_REFERENCE_DIR="${KESTREL_DEFAULT_REFERENCE_DIR}"
