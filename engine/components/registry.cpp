@@ -21,8 +21,9 @@ SignalId BuildContext::read_signal(const XmlNode& where, const std::string& name
         where.fail(unknown_signal_message(signals_, name) +
                    "; a component reads only signals declared above it (core signals, <inputs>, earlier components)");
     if (!signals_.info(*id).component_readable)
-        where.fail("signal '" + name + "' is computed after the components or only for outputs, so a component"
-                   " would read a stale value; aerodynamic terms use 'alpha', 'beta' and 'mach' directly");
+        where.fail("signal '" + name + "' is computed from what the components return, so a component would read"
+                   " the previous evaluation's value");
+    derived_read_ = derived_read_ || signals_.info(*id).derived;
     return *id;
 }
 

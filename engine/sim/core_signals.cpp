@@ -74,7 +74,7 @@ CoreSignals declare_core_signals(SignalCatalog& c)
                             "wind velocity (air relative to the Earth), local NED axes");
     s.last_derived = s.wind_ned[2];
     for (SignalId id = s.first_derived; id <= s.last_derived; ++id)
-        c.mutable_info(id).component_readable = false;
+        c.mutable_info(id).derived = true;
     for (int i = 0; i < 3; ++i) {
         c.mutable_info(s.aero_force[i]).component_readable = false;
         c.mutable_info(s.aero_moment[i]).component_readable = false;

@@ -26,9 +26,11 @@ struct SignalInfo {
     SignalAccess access = SignalAccess::computed;
     double initial = 0.0; // SI
     std::string description;
-    // False for signals computed after the components (force totals, gravity) or only for outputs
-    // (Euler angles, ECI, …): a component reading them would see a stale value.
+    // False for signals computed after the components (force totals, gravity): a component reading them
+    // would see the previous evaluation's value.
     bool component_readable = true;
+    // Derived signals are computed only when read, unless a component reads one (then at every stage).
+    bool derived = false;
 };
 
 class SignalCatalog {

@@ -75,6 +75,7 @@ std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, c
     vehicle->component_states = ctx.state_count();
     vehicle->component_hints = ctx.hint_count();
     vehicle->needs_local_frame = ctx.local_frame_required();
+    vehicle->derived_in_stage = ctx.derived_read();
     vehicle->discrete_names = ctx.discrete_names();
     vehicle->has_discrete = !vehicle->discrete_names.empty();
     for (const auto& c : vehicle->components)

@@ -28,6 +28,7 @@ public:
     bool has_discrete = false;
     bool needs_local_frame = false; // some component reads FlightView::ned2bas
     bool variable_mass = false;     // some component adds mass
+    bool derived_in_stage = false;  // some component reads a derived signal: compute them every evaluation
 };
 
 // Loads an aircraft file. Throws LoadError naming file, line and element for any bad input.
