@@ -37,25 +37,50 @@ CoefficientVariable read_variable(const XmlNode& where, const std::string& of, c
     return v;
 }
 
+// The optional multiply="X" of a <table> or <derivative>: sets the term's factor and returns the
+// dimension of X (dimensionless when absent).
+Dimension read_multiplier(const XmlNode& term, const BuildContext& ctx, CoefficientTerm& t)
+{
+    const auto of = term.attribute("multiply");
+    if (!of)
+        return dim::none;
+    Dimension d;
+    t.factor = read_variable(term, *of, ctx, d);
+    t.multiplied = true;
+    return d;
+}
+
+// The unit a gain is read in when none is written: per radian for each angle it multiplies.
+const char* default_inverse_unit(const Dimension& d)
+{
+    if (d == dim::angle)
+        return "1/rad";
+    if (d == dim::angle * dim::angle)
+        return "1/rad2";
+    return nullptr;
+}
+
 } // namespace
 
 double Coefficient::evaluate(const CoefficientInputs& in, const CoefficientTables& tables, TableHint* hints) const
 {
     double sum = 0.0;
     for (const auto& t : terms) {
+        double v = 0.0;
         switch (t.kind) {
-        case CoefficientTerm::Kind::constant: sum += t.gain; break;
-        case CoefficientTerm::Kind::damping: sum += t.gain * in.rate_hat[t.rate_axis]; break;
-        case CoefficientTerm::Kind::derivative: sum += t.gain * t.vars[0].value(in); break;
-        case CoefficientTerm::Kind::table1: sum += tables.t1[t.table](t.vars[0].value(in), hints[t.hint]); break;
+        case CoefficientTerm::Kind::constant: v = t.gain; break;
+        case CoefficientTerm::Kind::damping: v = t.gain * in.rate_hat[t.rate_axis]; break;
+        case CoefficientTerm::Kind::derivative: v = t.gain * t.vars[0].value(in); break;
+        case CoefficientTerm::Kind::table1: v = tables.t1[t.table](t.vars[0].value(in), hints[t.hint]); break;
         case CoefficientTerm::Kind::table2:
-            sum += tables.t2[t.table](t.vars[0].value(in), t.vars[1].value(in), hints[t.hint], hints[t.hint + 1]);
+            v = tables.t2[t.table](t.vars[0].value(in), t.vars[1].value(in), hints[t.hint], hints[t.hint + 1]);
             break;
         case CoefficientTerm::Kind::table3:
-            sum += tables.t3[t.table](t.vars[0].value(in), t.vars[1].value(in), t.vars[2].value(in), hints[t.hint],
-                                      hints[t.hint + 1], hints[t.hint + 2]);
+            v = tables.t3[t.table](t.vars[0].value(in), t.vars[1].value(in), t.vars[2].value(in), hints[t.hint],
+                                   hints[t.hint + 1], hints[t.hint + 2]);
             break;
         }
+        sum += t.multiplied ? v * t.factor.value(in) : v;
     }
     return sum;
 }
@@ -71,6 +96,8 @@ bool Coefficient::uses(CoefficientVariable::Kind kind) const
         for (int i = 0; i < n; ++i)
             if (t.vars[i].kind == kind)
                 return true;
+        if (t.multiplied && t.factor.kind == kind)
+            return true;
     }
     return false;
 }
@@ -94,8 +121,11 @@ Coefficient read_coefficient(const XmlNode& node, BuildContext& ctx, Coefficient
             t.kind = CoefficientTerm::Kind::derivative;
             Dimension d;
             t.vars[0] = read_variable(term, term.required_attribute("of"), ctx, d);
-            t.gain = term.quantity(inverse(d), d == dim::angle ? "1/rad" : nullptr);
+            const Dimension per = d * read_multiplier(term, ctx, t);
+            t.gain = term.quantity(inverse(per), default_inverse_unit(per));
         } else if (kind == "table") {
+            // Values of a multiplied table are per unit of the multiplier (e.g. dC_L/dδ per radian).
+            const Dimension per = read_multiplier(term, ctx, t);
             std::vector<CoefficientVariable> vars;
             auto loaded = read_table(
                 term,
@@ -104,7 +134,7 @@ Coefficient read_coefficient(const XmlNode& node, BuildContext& ctx, Coefficient
                     vars.push_back(read_variable(axis, of, ctx, d));
                     return d;
                 },
-                dim::none);
+                inverse(per), default_inverse_unit(per));
             for (std::size_t i = 0; i < vars.size(); ++i)
                 t.vars[i] = vars[i];
             t.hint = next_hint;

@@ -1,5 +1,7 @@
 // One aerodynamic coefficient as a sum of terms: constants, tables of α, β, Mach or any signal,
 // rate-damping derivatives (C_lp·p·b/2V, C_mq·q·c/2V, …) and derivatives with respect to a signal.
+// A table or derivative may carry multiply="X": the term times X, for control increments such as
+// dC_L/dδ_flaps(α)·δ_flaps.
 #pragma once
 
 #include "components/registry.h"
@@ -40,6 +42,8 @@ struct CoefficientTerm {
     double gain = 0.0;                // constant value, damping or derivative gain
     std::uint8_t rate_axis = 0;       // damping: 0 p, 1 q, 2 r
     CoefficientVariable vars[3];      // derivative: vars[0]; tables: one per axis
+    bool multiplied = false;          // table or derivative: the term times `factor`
+    CoefficientVariable factor;
     std::uint32_t table = 0;          // index into the kind's table list
     std::uint32_t hint = 0;           // first hint, relative to the component
 };

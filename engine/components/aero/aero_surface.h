@@ -1,0 +1,94 @@
+// What the fixed-wing aerodynamic components of section 2.5.1-2.5.3 (<tail_off>, <fuselage>,
+// <stabilizer>) share: the six coefficients of one surface, the flow at a point of the body (eq. 2.50),
+// the ground-effect and Prandtl–Glauert factors, and the loads of eq. 2.53-2.60.
+//
+// Conventions (see schemas/tail_off.md): drag, side force and lift act along the aerodynamic axes of
+// eq. 2.45-2.47 (x aft along the local air velocity, z up) and are turned into body axes by T(α, β)
+// (eq. 2.59). The moment coefficients C_l, C_m, C_n are body-axis moments about the surface's own
+// aerodynamic centre, positive right wing down, nose up and nose right, all three normalised by
+// q·S·ĉ with one reference length ĉ (eq. 2.56-2.58). They are not turned by T(α) as eq. 2.60 prints
+// it: T(α) has x aft and z up and would flip the rolling and yawing moments (errata, moment axes).
+#pragma once
+
+#include "components/aero/air_angles.h"
+#include "components/aero/coefficient.h"
+#include "components/component.h"
+
+#include <optional>
+
+namespace kestrel {
+
+// Coefficients in the order the loads use them.
+enum CoefficientIndex : int { c_drag = 0, c_side = 1, c_lift = 2, c_roll = 3, c_pitch = 4, c_yaw = 5 };
+inline constexpr const char* coefficient_element[6] = {"drag", "side", "lift", "roll", "pitch", "yaw"};
+
+struct CoefficientSet {
+    Coefficient c[6];
+    bool present(int i) const { return !c[i].empty(); }
+    bool any_moment() const { return present(c_roll) || present(c_pitch) || present(c_yaw); }
+    // True if any coefficient has a <damping rate="…"> term on that rate axis (0 p, 1 q, 2 r).
+    bool damps(int rate_axis) const;
+    // Adds each present coefficient to out[i].
+    void add_to(const CoefficientInputs& in, const CoefficientTables& tables, TableHint* hints, double out[6]) const;
+};
+
+// Reads those of <drag> <side> <lift> <roll> <pitch> <yaw> under `node` whose bit (1 << index) is in
+// `allowed`; a present one that is not allowed fails at itself with `why_not`.
+CoefficientSet read_coefficient_set(const XmlNode& node, BuildContext& ctx, CoefficientTables& tables,
+                                    std::uint32_t& next_hint, unsigned allowed = 0x3f, const char* why_not = "");
+
+// The air-relative flow at a point r of the body: V_O + Ω × r (eq. 2.50), with the angles of the
+// errata for eq. 2.48-2.49, the local dynamic pressure and Mach number.
+struct LocalFlow {
+    Vec3 vel_bas = Vec3::Zero();
+    AirAngles angles;
+    double alpha = 0.0, beta = 0.0, qbar = 0.0, mach = 0.0;
+};
+LocalFlow local_flow(const FlightView& flight, const Vec3& r_bas);
+
+// <ground_effect>: factors on lift and drag as tables of the height of the body reference point above
+// the ground (FlightView::height_agl). Without the element, or without one of its tables, a factor is 1.
+class GroundEffect {
+public:
+    void read(const XmlNode& parent, BuildContext& ctx, std::uint32_t& next_hint);
+    void factors(double height_agl, TableHint* hints, double& lift, double& drag) const;
+
+private:
+    std::optional<Table1D> lift_, drag_;
+    std::uint32_t hint_ = 0; // lift's hint; drag's is the next
+};
+
+// <compressibility max_mach="0.9"/>: drag × 1/√(1 − M²), the Prandtl–Glauert factor, with M clamped
+// to max_mach so that the factor stays finite near and above M = 1. Without the element: 1.
+class Compressibility {
+public:
+    void read(const XmlNode& parent);
+    double drag_factor(double mach) const;
+
+private:
+    bool on_ = false;
+    double max_mach_ = 0.9;
+};
+
+// Eq. 2.53-2.60 for one surface at r_ac_bas: F_b = T(α, β)·q·S·[C_D, C_Y, C_L] and
+// M_O = q·S·ĉ·[C_l, C_m, C_n] + r_ac × F_b (moments about the body reference point O).
+ForceMoment surface_loads(const LocalFlow& flow, const Vec3& r_ac_bas, double area, double length, const double coef[6]);
+
+// Rejects <damping> terms whose reference length is missing (length ≤ 0), at the coefficient.
+void require_damping_lengths(const XmlNode& node, const CoefficientSet& set, double span, double chord,
+                             const char* span_name, const char* chord_name);
+
+// Writes the six standard signals aero/NAME/force-x|y|z and moment-l|m|n (about O).
+struct LoadSignals {
+    SignalId force[3] = {}, moment[3] = {};
+    void declare(const XmlNode& node, BuildContext& ctx, const std::string& prefix);
+    void write(double* signals, const ForceMoment& fm) const
+    {
+        for (int i = 0; i < 3; ++i) {
+            signals[force[i]] = fm.for_bas[i];
+            signals[moment[i]] = fm.mom_bas[i];
+        }
+    }
+};
+
+} // namespace kestrel

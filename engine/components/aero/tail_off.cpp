@@ -1,0 +1,146 @@
+// <tail_off>: the wing and body without the tail, evaluated per half-wing (section 2.5.1). Each half
+// sees its own air velocity V_O + Ω × r_AC (eq. 2.50), so its own α and β, and makes the loads of
+// eq. 2.53-2.60 with S/2. Roll damping, asymmetric stall and autorotation then come out of the tables:
+// a rolling wing meets the air at a larger α on the side going down.
+#include "components/aero/aero_surface.h"
+#include "components/aero/aircraft_aerodynamics.h"
+
+#include <algorithm>
+
+namespace kestrel {
+namespace {
+
+class TailOff final : public Component {
+public:
+    TailOff(const XmlNode& node, BuildContext& ctx)
+        : Component("tail_off", node.attribute("name").value_or("tail_off"), ForceGroup::aerodynamic)
+    {
+        area_ = node.child_quantity("area", dim::area);
+        if (!(area_ > 0.0))
+            node.required_child("area").fail("the wing area must be positive");
+        mac_ = node.child_quantity("mac", dim::length);
+        if (!(mac_ > 0.0))
+            node.required_child("mac").fail("the mean aerodynamic chord must be positive");
+        span_ = node.optional_child_quantity("span", dim::length).value_or(0.0);
+        min_airspeed_ = node.optional_child_quantity("min_airspeed", dim::velocity).value_or(0.1);
+        if (!(min_airspeed_ > 0.0))
+            node.required_child("min_airspeed").fail("<min_airspeed> must be positive: it floors V in p·b/2V");
+
+        // The whole-wing coefficients, evaluated once per half with a hint set per half.
+        std::uint32_t hint = 0;
+        shared_ = read_coefficient_set(node, ctx, tables_, hint);
+        for (int i : {c_drag, c_lift, c_pitch})
+            if (!shared_.present(i))
+                node.fail(std::string("a <tail_off> needs <drag>, <lift> and <pitch> coefficients; <") +
+                          coefficient_element[i] + "> is missing");
+        shared_hints_ = hint;
+        ctx.add_hints(shared_hints_);
+        hint += shared_hints_;
+
+        const char* sides[2] = {"left", "right"};
+        for (int s = 0; s < 2; ++s) {
+            const XmlNode half = node.required_child(sides[s]);
+            const XmlNode ac = half.required_child("aero_center");
+            r_ac_[s] = ac.vector3(dim::length);
+            const double y = r_ac_[s].y();
+            if (s == 0 ? !(y < 0.0) : !(y > 0.0))
+                ac.fail(std::string("the ") + sides[s] + " half-wing's aerodynamic centre must have y " +
+                        (s == 0 ? "< 0" : "> 0") + " (body y points to the right wing); got y = " +
+                        std::to_string(y) + " m");
+            // Per-half increments (ailerons): added to this half's coefficients only.
+            extra_[s] = read_coefficient_set(half, ctx, tables_, hint);
+            require_damping_lengths(half, extra_[s], span_, mac_, "span", "mac");
+        }
+        require_damping_lengths(node, shared_, span_, mac_, "span", "mac");
+        ground_.read(node, ctx, hint);
+        compressibility_.read(node);
+
+        const std::string prefix = "aero/" + name() + "/";
+        loads_.declare(node, ctx, prefix);
+        for (int s = 0; s < 2; ++s) {
+            const std::string p = prefix + sides[s] + "-";
+            const std::string half = std::string("the ") + sides[s] + " half-wing's ";
+            out_[s].alpha = ctx.add_output(node, p + "alpha", dim::angle, half + "local angle of attack");
+            out_[s].beta = ctx.add_output(node, p + "beta", dim::angle, half + "local sideslip angle");
+            out_[s].airspeed = ctx.add_output(node, p + "airspeed", dim::velocity, half + "local airspeed");
+            out_[s].lift = ctx.add_output(node, p + "lift-coefficient", dim::none,
+                                          half + "lift coefficient, ground effect included");
+            out_[s].drag = ctx.add_output(node, p + "drag-coefficient", dim::none,
+                                          half + "drag coefficient, ground effect and compressibility included");
+            out_[s].roll = ctx.add_output(node, p + "roll-coefficient", dim::none,
+                                          half + "rolling-moment coefficient about its AC (q·S/2·mac)");
+        }
+        out_ground_lift_ = ctx.add_output(node, prefix + "ground-effect-lift", dim::none, "lift factor of ground effect");
+        out_ground_drag_ = ctx.add_output(node, prefix + "ground-effect-drag", dim::none, "drag factor of ground effect");
+    }
+
+    void evaluate(const FlightView& flight, const ComponentIo& io, ForceMoment& out) const override
+    {
+        double ge_lift = 1.0, ge_drag = 1.0;
+        ground_.factors(flight.height_agl, io.hints, ge_lift, ge_drag);
+        io.signals[out_ground_lift_] = ge_lift;
+        io.signals[out_ground_drag_] = ge_drag;
+
+        out = ForceMoment{};
+        for (int s = 0; s < 2; ++s) {
+            const LocalFlow flow = local_flow(flight, r_ac_[s]);
+            CoefficientInputs in;
+            in.signals = flight.signals;
+            in.alpha = flow.alpha;
+            in.beta = flow.beta;
+            in.mach = flow.mach;
+            const double two_v = 2.0 * std::max(flow.angles.airspeed, min_airspeed_);
+            in.rate_hat[0] = flight.omg_rel_bas.x() * span_ / two_v;
+            in.rate_hat[1] = flight.omg_rel_bas.y() * mac_ / two_v;
+            in.rate_hat[2] = flight.omg_rel_bas.z() * span_ / two_v;
+
+            double coef[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+            shared_.add_to(in, tables_, io.hints + (s == 0 ? 0 : shared_hints_), coef);
+            extra_[s].add_to(in, tables_, io.hints, coef);
+            coef[c_lift] *= ge_lift;
+            coef[c_drag] *= ge_drag * compressibility_.drag_factor(flow.mach);
+
+            const ForceMoment half = surface_loads(flow, r_ac_[s], 0.5 * area_, mac_, coef);
+            out.for_bas += half.for_bas;
+            out.mom_bas += half.mom_bas;
+
+            io.signals[out_[s].alpha] = flow.alpha;
+            io.signals[out_[s].beta] = flow.beta;
+            io.signals[out_[s].airspeed] = flow.angles.airspeed;
+            io.signals[out_[s].lift] = coef[c_lift];
+            io.signals[out_[s].drag] = coef[c_drag];
+            io.signals[out_[s].roll] = coef[c_roll];
+        }
+        loads_.write(io.signals, out);
+    }
+
+private:
+    struct HalfSignals {
+        SignalId alpha = 0, beta = 0, airspeed = 0, lift = 0, drag = 0, roll = 0;
+    };
+    double area_ = 0.0, mac_ = 0.0, span_ = 0.0, min_airspeed_ = 0.1;
+    Vec3 r_ac_[2] = {Vec3::Zero(), Vec3::Zero()}; // left, right
+    CoefficientTables tables_;
+    CoefficientSet shared_;
+    CoefficientSet extra_[2];
+    std::uint32_t shared_hints_ = 0;
+    GroundEffect ground_;
+    Compressibility compressibility_;
+    LoadSignals loads_;
+    HalfSignals out_[2];
+    SignalId out_ground_lift_ = 0, out_ground_drag_ = 0;
+};
+
+} // namespace
+
+void register_tail_off(Registry& registry)
+{
+    registry.add(
+        "tail_off",
+        [](const XmlNode& node, BuildContext& ctx) -> std::unique_ptr<Component> {
+            return std::make_unique<TailOff>(node, ctx);
+        },
+        "wing and body without the tail, per half-wing at its own aerodynamic centre (section 2.5.1)");
+}
+
+} // namespace kestrel
