@@ -28,7 +28,6 @@ inline Registry aero_registry()
 {
     Registry r;
     register_builtin_components(r);
-    register_aircraft_aerodynamics(r);
     return r;
 }
 
