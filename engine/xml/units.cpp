@@ -74,6 +74,7 @@ constexpr NamedUnit k_units[] = {
     // energy and power
     {"J", 1.0, 0.0, dim::energy},
     {"W", 1.0, 0.0, dim::power},
+    {"kW", 1e3, 0.0, dim::power},
     {"hp", 745.69987158227, 0.0, dim::power},
     // volume
     {"l", 1e-3, 0.0, dim::volume},

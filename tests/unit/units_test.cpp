@@ -87,6 +87,7 @@ TEST_CASE("every listed unit name has its exact SI factor and dimension", "[unit
     check_unit("J", 1.0, dim::energy);
     check_unit("W", 1.0, dim::power);
     check_unit("hp", 745.69987158227, dim::power);
+    check_unit("kW", 1e3, dim::power);
     check_unit("l", 1e-3, dim::volume);
     check_unit("gal", 3.785411784e-3, dim::volume);
     check_unit("%", 0.01, dim::none);
