@@ -1,5 +1,7 @@
 #include "components/aero/aerodynamics.h"
 #include "components/aero/aircraft_aerodynamics.h"
+#include "components/controls/control_channel.h"
+#include "components/mass/mass_items.h"
 #include "components/propulsion/propulsion.h"
 #include "components/registry.h"
 
@@ -10,6 +12,8 @@ void register_builtin_components(Registry& registry)
     register_aerodynamics(registry);
     register_aircraft_aerodynamics(registry);
     register_propulsion(registry);
+    register_mass_items(registry);
+    register_control_channels(registry);
 }
 
 } // namespace kestrel
