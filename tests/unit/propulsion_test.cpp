@@ -330,3 +330,13 @@ TEST_CASE("bad <piston_engine> inputs are located errors", "[propulsion][bad-inp
                        "missing required attribute 'mixture'");
     require_load_error(sub(c172_xml(), "g/W*h", "g/W"), "<sfc>", "expected a unit of");
 }
+
+TEST_CASE("a throttle map sets the manifold pressure in proportion, with the printed full-throttle drop", "[propulsion]")
+{
+    const double p0 = 101325.0, k_idle = 0.22;
+    // Full throttle equals eq. 2.214 at δ = 1; part throttle follows the map, never below the idle floor.
+    CHECK(mapped_manifold_pressure(1.0, 2700.0, p0, k_idle) == Approx(manifold_pressure(1.0, 2700.0, p0, k_idle)));
+    CHECK(mapped_manifold_pressure(0.65, 2300.0, p0, k_idle) == Approx(0.65 * p0 - 1.8623 * 2300.0).epsilon(1e-4));
+    CHECK(mapped_manifold_pressure(0.1, 2300.0, p0, k_idle) == Approx(k_idle * p0));
+    CHECK(mapped_manifold_pressure(1.0, 0.0, p0, k_idle) == Approx(p0));
+}

@@ -68,7 +68,7 @@ public:
 
         const std::string p = "propulsion/" + name() + "/";
         ctx.add_states({{p + "shaft-speed", dim::angular_velocity}});
-        ctx.add_hints(6);
+        ctx.add_hints(7); // engine 0-1, propeller 2-5, throttle map 6
         auto out = [&](const char* what, const Dimension& d, const char* description) {
             return ctx.add_output(node, p + what, d, description);
         };

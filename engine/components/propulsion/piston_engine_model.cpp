@@ -42,13 +42,21 @@ double manifold_pressure(double throttle, double rpm, double pressure, double id
     return std::clamp(printed, idle_map_ratio * pressure, pressure);
 }
 
+double mapped_manifold_pressure(double ratio, double rpm, double pressure, double idle_map_ratio)
+{
+    const double drop = PistonEngineModel::map_rpm_drop - PistonEngineModel::map_throttle_gain; // 1.8623 Pa/rpm
+    return std::clamp(pressure * ratio - drop * rpm, idle_map_ratio * pressure, pressure);
+}
+
 EnginePoint evaluate_engine(const PistonEngineModel& m, const EngineInputs& in, TableHint* hints)
 {
     EnginePoint out;
     const double throttle = std::clamp(in.throttle, 0.0, 1.0);
     const double mixture = std::clamp(in.mixture, 0.0, 1.0);
     const double rpm = std::max(in.rpm, 0.0);
-    out.map = manifold_pressure(throttle, rpm, in.pressure, m.idle_map_ratio);
+    out.map = m.throttle_map
+                  ? mapped_manifold_pressure((*m.throttle_map)(throttle, hints[6]), rpm, in.pressure, m.idle_map_ratio)
+                  : manifold_pressure(throttle, rpm, in.pressure, m.idle_map_ratio);
     // Eq. 2.215 (erratum): the lever meters a sea-level fuel-air ratio; thinner air enriches it.
     out.fuel_air_ratio = m.fuel_air_ratio(mixture, hints[0]) * PistonEngineModel::sea_level_density /
                          std::max(in.density, 1e-6);
@@ -87,6 +95,12 @@ PistonEngineModel read_engine_model(const XmlNode& node)
         m.idle_map_ratio = c->quantity(dim::none);
         if (!(m.idle_map_ratio > 0.0 && m.idle_map_ratio < 1.0))
             c->fail("<idle_map_ratio> is the idle manifold pressure over the ambient pressure: between 0 and 1");
+    }
+    if (auto c = node.child("throttle_map")) {
+        m.throttle_map = read_lever_table(*c, "throttle");
+        TableHint hint = 0;
+        if (std::abs((*m.throttle_map)(1.0, hint) - 1.0) > 1e-12)
+            c->fail("<throttle_map> must give 1 at full throttle (the rated point is at ambient pressure)");
     }
     if (auto c = node.child("friction_coefficient")) {
         m.friction = c->quantity(dim::none);

@@ -15,6 +15,8 @@
 // (e = 1: the charge density MAP/T sets the power; default 0, as printed).
 #pragma once
 
+#include <optional>
+
 #include "math/table.h"
 #include "xml/document.h"
 
@@ -40,6 +42,10 @@ struct PistonEngineModel {
     double sfc = 0.0;            // specific fuel consumption [kg/J]
     Table1D fuel_air_ratio{{0.0}, {0.0}}; // mixture lever (0..1) → FAR at sea-level density
     Table1D power_factor{{0.0}, {0.0}};   // FAR → F_p
+    // Optional <throttle_map>: manifold pressure over ambient as a function of the throttle lever, in
+    // place of eq. 2.214's throttle term (which puts nearly all authority between 0.8 and 1). The
+    // printed full-throttle drop with rpm is kept. Reads hint 6.
+    std::optional<Table1D> throttle_map;
 
     // Sets k_s from the friction coefficient as the header comment says.
     void calibrate_static_scale();
@@ -67,6 +73,8 @@ struct EnginePoint {
 
 // The manifold pressure model above (eq. 2.214 kept between the idle floor and p).
 double manifold_pressure(double throttle, double rpm, double pressure, double idle_map_ratio);
+// The same with a throttle map: clamp(p·ratio(throttle) − (b − a)·RPM, idle·p, p), a and b of eq. 2.214.
+double mapped_manifold_pressure(double ratio, double rpm, double pressure, double idle_map_ratio);
 
 // Eq. 2.214-2.218; hints: two, for the two tables. Fuel flow = SFC · max(P_N, 0) while it fires.
 EnginePoint evaluate_engine(const PistonEngineModel& m, const EngineInputs& in, TableHint* hints);
