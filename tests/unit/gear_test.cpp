@@ -1,0 +1,272 @@
+// The landing gear <wheel> (section 2.6): the strut's contact with the ground plane (eq. 2.206-2.207),
+// the normal force of eq. 2.208 with its erratum, the bristle tyre friction, and the located errors
+// for bad input. Flights on the ground are in gear_ground_test.cpp.
+#include "components/gear/contact.h"
+#include "components/gear/tyre_friction.h"
+#include "gear_box.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+
+using namespace kestrel;
+using namespace kestrel::test;
+
+TEST_CASE("the contact point is where the strut meets the ground plane (eq. 2.206-2.207)", "[gear]")
+{
+    const Vec3 att(1.0, 0.5, 0.0), end(1.0, 0.5, 1.2);
+    SECTION("level ground 1.0 m below the reference point: 0.2 m of the strut is below it")
+    {
+        const auto c = strut_contact(att, end, Vec3(0, 0, -1), 1.0);
+        CHECK(c.touching);
+        CHECK(c.u == Approx(1.0 / 1.2));
+        CHECK(c.compression == Approx(0.2));
+        CHECK((c.r_contact_bas - Vec3(1.0, 0.5, 1.0)).norm() < 1e-12);
+    }
+    SECTION("the ground below the tyre: no contact, no compression")
+    {
+        const auto c = strut_contact(att, end, Vec3(0, 0, -1), 1.3);
+        CHECK_FALSE(c.touching);
+        CHECK(c.compression == 0.0);
+    }
+    SECTION("a tilted plane gives the u of eq. 2.206 with any point of the plane")
+    {
+        const Vec3 n = Vec3(0.2, -0.1, -1.0).normalized();
+        const double distance = 0.9;
+        const auto c = strut_contact(att, end, n, distance);
+        const Vec3 r_p = -distance * n + Vec3(0.3, 0.0, 0.06); // a point of the plane: n·(r_p) = −distance
+        REQUIRE(n.dot(Vec3(0.3, 0.0, 0.06)) == Approx(0.0).margin(1e-3));
+        const Vec3 r_plane = r_p - n.dot(r_p + distance * n) * n; // exactly on the plane
+        const double u = n.dot(r_plane - att) / n.dot(end - att);
+        CHECK(c.touching);
+        CHECK(c.u == Approx(u).epsilon(1e-12));
+        CHECK(distance + n.dot(c.r_contact_bas) == Approx(0.0).margin(1e-12)); // eq. 2.207 lies on the plane
+        CHECK(c.compression == Approx((1.0 - u) * 1.2).epsilon(1e-12));
+    }
+    SECTION("a strut parallel to the ground, or pointing away from it, never touches")
+    {
+        CHECK_FALSE(strut_contact(att, end, Vec3(1, 0, 0), -5.0).touching);
+        CHECK_FALSE(strut_contact(att, end, Vec3(0, 0, 1), -5.0).touching);
+    }
+    SECTION("past full compression the spring keeps compressing and the contact stays at the attachment")
+    {
+        const auto c = strut_contact(att, end, Vec3(0, 0, -1), -0.1);
+        CHECK(c.compression == Approx(1.3));
+        CHECK((c.r_contact_bas - att).norm() < 1e-12);
+    }
+}
+
+TEST_CASE("the bristle holds the tyre like a spring below the friction limit and slides at it", "[gear]")
+{
+    TyreFrictionInput in;
+    in.normal_force = 4000.0;
+    in.mu_static = 0.9;
+    in.mu_kinetic = 0.75;
+    in.mu_rolling = 0.0135;
+    in.brake = 1.0;
+    in.stiffness = 4.2e4;
+    in.damping = 1.0e4;
+    SECTION("holding: force = −k·δ − c·v and the deflection follows the contact point")
+    {
+        in.deflection = Vec2(0.01, -0.02);
+        in.slip_velocity = Vec2(0.001, 0.002);
+        const auto out = tyre_friction(in);
+        CHECK_FALSE(out.slipping);
+        CHECK((out.force - (-4.2e4 * in.deflection - 1.0e4 * in.slip_velocity)).norm() < 1e-9);
+        CHECK((out.deflection_rate - in.slip_velocity).norm() < 1e-15);
+    }
+    SECTION("sliding fast: kinetic friction opposes the slip and the deflection relaxes at k/c, not at v/δ")
+    {
+        in.slip_velocity = Vec2(20.0, 0.0);
+        in.deflection = Vec2(0.05, 0.0);
+        const auto out = tyre_friction(in);
+        CHECK(out.slipping);
+        const double mu = friction_coefficient(0.9, 0.75, 20.0, in.kinetic_speed);
+        CHECK(mu == Approx(0.75).epsilon(1e-3));
+        CHECK(out.force.x() == Approx(-mu * 4000.0));
+        CHECK(out.force.y() == Approx(0.0).margin(1e-12));
+        CHECK(out.deflection_rate.x() == Approx(-(out.force.x() + 4.2e4 * 0.05) / 1.0e4));
+        CHECK(std::abs(out.deflection_rate.x()) < 1.0); // nothing like the slip speed of 20 m/s
+    }
+    SECTION("the friction circle limits braking and side force together to μ·F_N")
+    {
+        in.slip_velocity = Vec2(3.0, 3.0);
+        const auto out = tyre_friction(in);
+        const double mu = friction_coefficient(0.9, 0.75, out.slip_speed, in.kinetic_speed);
+        CHECK(out.force.norm() == Approx(mu * 4000.0));
+        CHECK(out.force.x() == Approx(out.force.y()));
+    }
+    SECTION("the law is continuous where holding turns into sliding")
+    {
+        const double limit = 0.9 * 4000.0; // at rest μ is static
+        in.slip_velocity = Vec2::Zero();
+        in.deflection = Vec2(limit / 4.2e4 * (1.0 - 1e-9), 0.0);
+        const auto below = tyre_friction(in);
+        in.deflection = Vec2(limit / 4.2e4 * (1.0 + 1e-9), 0.0);
+        const auto above = tyre_friction(in);
+        CHECK(below.force.x() == Approx(above.force.x()).epsilon(1e-8));
+        CHECK(above.deflection_rate.x() == Approx(below.deflection_rate.x()).margin(1e-6));
+    }
+}
+
+TEST_CASE("brakes blend rolling friction into full braking friction, and a caster resists only by rolling", "[gear]")
+{
+    TyreFrictionInput in;
+    in.normal_force = 1000.0;
+    in.mu_static = 0.9;
+    in.mu_kinetic = 0.7;
+    in.mu_rolling = 0.02;
+    in.stiffness = 3e4;
+    in.damping = 7e3;
+    in.slip_velocity = Vec2(10.0, 0.0); // rolling forward at 10 m/s
+    in.brake = 0.0;
+    CHECK(tyre_friction(in).force.x() == Approx(-20.0));
+    CHECK(tyre_friction(in).slip_speed == 0.0); // rolling is not sliding
+    in.brake = 1.0;
+    const double mu_skid = friction_coefficient(0.9, 0.7, 10.0, in.kinetic_speed);
+    CHECK(tyre_friction(in).force.x() == Approx(-1000.0 * mu_skid));
+    in.brake = 0.5;
+    const double mu_half = friction_coefficient(0.9, 0.7, 5.0, in.kinetic_speed);
+    CHECK(tyre_friction(in).force.x() == Approx(-1000.0 * (0.5 * 0.02 + 0.5 * mu_half)));
+    in.brake = 3.0; // clamped to full braking
+    CHECK(tyre_friction(in).force.x() == Approx(-1000.0 * mu_skid));
+
+    in.brake = 0.0;
+    in.slip_velocity = Vec2(0.0, 2.0); // sliding sideways
+    CHECK(tyre_friction(in).force.y() == Approx(-1000.0 * friction_coefficient(0.9, 0.7, 2.0, in.kinetic_speed)));
+    in.caster = true;
+    CHECK(tyre_friction(in).force.y() == Approx(-20.0));
+    in.slip_velocity = Vec2(3.0, 4.0);
+    CHECK((tyre_friction(in).force - Vec2(-12.0, -16.0)).norm() < 1e-9); // along the slip, any direction
+}
+
+TEST_CASE("a tyre pushes but never pulls: F_N = max(0, k·x + c·ẋ) (erratum of eq. 2.208)", "[gear]")
+{
+    GearTempDir dir;
+    const auto v = load_box(dir, box_xml());
+    Simulation sim(v, Environment{}, 0.01);
+    auto ic = on_ground(1.1); // level: nose compressed 0.15 m, mains 0.10 m
+    const SignalId nose_fn = signal_id(*v, "gear/nose/normal-force"), left_fn = signal_id(*v, "gear/left/normal-force");
+    const SignalId nose_x = signal_id(*v, "gear/nose/compression"), nose_rate = signal_id(*v, "gear/nose/compression-rate");
+
+    ic.vel_ned = Vec3(0.0, 0.0, 0.2); // sinking at 0.2 m/s
+    sim.reset(ic);
+    CHECK(sim.signal(nose_x) == Approx(0.15).epsilon(1e-6));
+    CHECK(sim.signal(nose_rate) == Approx(0.2).epsilon(1e-6));
+    CHECK(sim.signal(nose_fn) == Approx(3.2e4 * 0.15 + 7.0e3 * 0.2).epsilon(1e-5));
+    CHECK(sim.signal(left_fn) == Approx(4.2e4 * 0.10 + 1.0e4 * 0.2).epsilon(1e-5));
+
+    ic.vel_ned = Vec3(0.0, 0.0, -2.0); // rising at 2 m/s: k·x + c·ẋ < 0 on every wheel
+    sim.reset(ic);
+    CHECK(sim.signal(signal_id(*v, "gear/nose/on-ground")) == 1.0);
+    CHECK(sim.signal(nose_fn) == 0.0);
+    CHECK(sim.signal(left_fn) == 0.0);
+    CHECK(sim.signal(v->core.aero_force[2]) == 0.0);
+    std::vector<double> xdot;
+    sim.derivative(xdot);
+    CHECK(xdot[rigid::vel + 2] > 9.0); // only gravity: the ground does not hold it down
+
+    ic.position.h = 2.0; // airborne
+    ic.vel_ned = Vec3::Zero();
+    sim.reset(ic);
+    for (const char* w : {"nose", "left", "right"}) {
+        const std::string p = std::string("gear/") + w + "/";
+        CHECK(sim.signal(signal_id(*v, (p + "on-ground").c_str())) == 0.0);
+        CHECK(sim.signal(signal_id(*v, (p + "normal-force").c_str())) == 0.0);
+        CHECK(sim.signal(signal_id(*v, (p + "compression").c_str())) == 0.0);
+        CHECK(sim.signal(signal_id(*v, (p + "friction-force-x").c_str())) == 0.0);
+        CHECK(sim.signal(signal_id(*v, (p + "friction-force-y").c_str())) == 0.0);
+        CHECK(sim.signal(signal_id(*v, (p + "slip-speed").c_str())) == 0.0);
+    }
+}
+
+TEST_CASE("the steering input turns the nose wheel's rolling direction, in fraction of max or as an angle", "[gear]")
+{
+    GearTempDir dir;
+    BoxOptions fraction, angle;
+    angle.nose_extra = "<steering signal=\"controls/nose-wheel-angle\" max=\"10 deg\"/>";
+    const std::tuple<BoxOptions, const char*, double, const char*> cases[] = {
+        {fraction, "controls/nose-wheel", 0.5, "fraction.xml"},
+        {angle, "controls/nose-wheel-angle", 5.0 * gear_deg, "angle.xml"}};
+    for (const auto& [opts, input, value, file] : cases) {
+        const auto v = load_box(dir, box_xml(opts), file);
+        Simulation sim(v, Environment{}, 0.01);
+        auto ic = on_ground(1.1);
+        ic.vel_ned = Vec3(5.0, 0.0, 0.0); // rolling north at 5 m/s
+        sim.reset(ic);
+        sim.set_input(signal_id(*v, input), value);
+        CHECK(sim.signal(signal_id(*v, "gear/nose/steer-angle")) == Approx(5.0 * gear_deg));
+        CHECK(sim.signal(signal_id(*v, "gear/nose/rolling-speed")) == Approx(5.0 * std::cos(5.0 * gear_deg)));
+        // Turned right and rolling forward, the tyre is pushed right: the nose yaws right.
+        CHECK(sim.signal(signal_id(*v, "gear/nose/friction-force-y")) > 0.0);
+        sim.set_input(signal_id(*v, input), 100.0); // clamped to max
+        CHECK(sim.signal(signal_id(*v, "gear/nose/steer-angle")) == Approx(10.0 * gear_deg));
+    }
+}
+
+namespace {
+
+// Loads the box with `from` replaced by `to` and returns the load error's text ("" when it loads).
+std::string load_error(const std::string& from, const std::string& to, const BoxOptions& opts = {})
+{
+    GearTempDir dir;
+    std::string xml = box_xml(opts);
+    const auto at = xml.find(from);
+    REQUIRE(at != std::string::npos);
+    xml.replace(at, from.size(), to);
+    try {
+        load_box(dir, xml);
+    } catch (const LoadError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+} // namespace
+
+TEST_CASE("bad <wheel> input is a located error naming the element", "[gear][bad-input]")
+{
+    using Catch::Matchers::Contains;
+    const std::string nose_unloaded = "<unloaded unit=\"m\">1.15 0 1.25</unloaded>";
+    CHECK_THAT(load_error(nose_unloaded, "<unloaded unit=\"m\">1.15 0 -0.2</unloaded>"),
+               Contains("box.xml:") && Contains("<wheel name=\"nose\">/<unloaded>") &&
+                   Contains("must be below the attachment point"));
+    CHECK_THAT(load_error(nose_unloaded, "<unloaded unit=\"m\">1.15 0 0</unloaded>"),
+               Contains("<wheel name=\"nose\">/<unloaded>"));
+    CHECK_THAT(load_error("3.2e4</stiffness>", "0</stiffness>"),
+               Contains("<wheel name=\"nose\">/<stiffness>") && Contains("must be positive"));
+    CHECK_THAT(load_error("3.2e4</stiffness>", "-3.2e4</stiffness>"), Contains("<stiffness> must be positive"));
+    CHECK_THAT(load_error("7.0e3</damping>", "-1</damping>"),
+               Contains("<wheel name=\"nose\">/<damping>") && Contains("must be zero or positive"));
+    CHECK_THAT(load_error("7.0e3</damping>", "0</damping>"), Contains("needs a positive <tangential_damping>"));
+    CHECK_THAT(load_error("brake=\"controls/brake-left\"", "brake=\"controls/brake-lft\""),
+               Contains("<wheel name=\"left\">") && Contains("unknown signal 'controls/brake-lft'"));
+    CHECK_THAT(load_error("brake=\"controls/brake-left\"", "brake=\"controls/nose-wheel-angle\""),
+               Contains("<wheel name=\"left\">") && Contains("must be dimensionless"));
+    CHECK_THAT(load_error("signal=\"controls/nose-wheel\"", "signal=\"controls/nose-whel\""),
+               Contains("<wheel name=\"nose\">/<steering>") && Contains("unknown signal 'controls/nose-whel'"));
+    CHECK_THAT(load_error("signal=\"controls/nose-wheel\"", "signal=\"position/height\""),
+               Contains("<steering>") && Contains("must be an angle"));
+    CHECK_THAT(load_error("max=\"10 deg\"", "max=\"10\""), Contains("<steering>") && Contains("needs a unit"));
+    CHECK_THAT(load_error("max=\"10 deg\"", "max=\"95 deg\""), Contains("<steering>") && Contains("between 0 and 90"));
+    CHECK_THAT(load_error("max=\"10 deg\"/>", "max=\"10 deg\"/><caster/>"),
+               Contains("<wheel name=\"nose\">/<caster>") && Contains("either steers or casters"));
+    CHECK_THAT(load_error("<damping unit=\"N*s/m\">7.0e3</damping>",
+                          "<damping unit=\"N*s/m\">7.0e3</damping><tangential_stiffness unit=\"N/m\">0</tangential_stiffness>"),
+               Contains("<tangential_stiffness> must be positive"));
+    CHECK_THAT(load_error("<damping unit=\"N*s/m\">7.0e3</damping>",
+                          "<damping unit=\"N*s/m\">7.0e3</damping><friction_factor>-1</friction_factor>"),
+               Contains("<wheel name=\"nose\">/<friction_factor>") && Contains("zero or positive"));
+    CHECK_THAT(load_error("<stiffness unit=\"N/m\">3.2e4", "<stiffness unit=\"N*s/m\">3.2e4"),
+               Contains("<stiffness>") && Contains("expected a unit of"));
+    CHECK_THAT(load_error("<damping unit=\"N*s/m\">7.0e3</damping>", ""),
+               Contains("<wheel name=\"nose\">") && Contains("missing required element <damping>"));
+    CHECK_THAT(load_error("<damping unit=\"N*s/m\">7.0e3</damping>", "<damping unit=\"N*s/m\">7.0e3</damping><spring/>"),
+               Contains("unknown element <spring>"));
+    // The unchanged box and the C172-style options load.
+    CHECK(load_error("max=\"10 deg\"/>", "max=\"10 deg\"/><friction_factor>1.05</friction_factor>"
+                                         "<rolling_factor>1.5</rolling_factor><kinetic_speed unit=\"m/s\">0.5</kinetic_speed>") ==
+          "");
+    CHECK(load_error("<steering signal=\"controls/nose-wheel\" max=\"10 deg\"/>", "<caster/>") == "");
+}
