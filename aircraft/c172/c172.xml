@@ -1,0 +1,239 @@
+<?xml version="1.0"?>
+<!-- Cessna 172S for Kestrel.
+     Source: the MScSim C172 data in ../shared/reference/aircraft/c172-data.md (aerodynamic tables, geometry,
+     mass, landing gear, engine and propeller), calibrated against the C172S handbook figures of
+     c172s-poh.md. Every value changed from the source data is listed in README.md ("The Cessna 172S").
+     Body axes: x forward, y right, z down; the reference point O is MScSim's: on the wing's
+     aerodynamic-centre line. Pilot inputs are normalised; control channels turn them into surface
+     deflections in degrees, which the aerodynamic components read as surfaces/*. -->
+<aircraft name="Cessna 172S">
+  <description>Four-seat high-wing single, Lycoming IO-360-L2A 180 hp, fixed-pitch propeller.</description>
+  <mass>
+    <!-- Empty aircraft (MScSim), products of inertia as integrals: I_xz = +116.9 kg m2. -->
+    <total unit="kg">754</total>
+    <center_of_mass unit="m">-0.20 0 -0.06</center_of_mass>
+    <inertia unit="kg*m2">
+      <ixx>2028.2</ixx>
+      <iyy>2270.8</iyy>
+      <izz>3857.1</izz>
+      <ixz>116.9</ixz>
+    </inertia>
+  </mass>
+  <inputs>
+    <signal name="controls/elevator" description="stick: -1 full aft (nose up) ... 1 full forward"/>
+    <signal name="controls/aileron" description="wheel: -1 full left ... 1 full right (rolls right)"/>
+    <signal name="controls/rudder" description="pedals: -1 full left ... 1 full right (yaws right); steers the nose wheel"/>
+    <signal name="controls/elevator-trim" description="trim wheel: -1 full nose up ... 1 full nose down"/>
+    <signal name="controls/flaps" description="flap lever: 0 up ... 1 full (30 deg)"/>
+    <signal name="controls/throttle" description="0 idle ... 1 full"/>
+    <signal name="controls/mixture" initial="1" description="0 cut-off ... 1 full rich"/>
+    <signal name="controls/brake-left" description="left toe brake, 0 ... 1"/>
+    <signal name="controls/brake-right" description="right toe brake, 0 ... 1"/>
+    <signal name="payload/pilot" unit="kg" initial="86" description="left front seat"/>
+    <signal name="payload/copilot" unit="kg" initial="86" description="right front seat"/>
+    <signal name="payload/passengers" unit="kg" initial="120" description="rear seats"/>
+    <signal name="payload/baggage" unit="kg" initial="10" description="baggage area"/>
+  </inputs>
+  <components>
+  <!-- Control channels: travel of the C172 surfaces (MScSim). -->
+  <control_channel name="elevator" input="controls/elevator" output="surfaces/elevator" unit="deg">
+    <table><breakpoints of="input">-1 0 1</breakpoints><values>-28 0 23</values></table>
+  </control_channel>
+  <control_channel name="aileron" input="controls/aileron" output="surfaces/aileron" unit="deg">
+    <table><breakpoints of="input">-1 0 1</breakpoints><values>-17.5 0 17.5</values></table>
+  </control_channel>
+  <!-- A positive rudder deflection is trailing edge left (nose left), so the right pedal deflects it negative. -->
+  <control_channel name="rudder" input="controls/rudder" output="surfaces/rudder" unit="deg">
+    <table><breakpoints of="input">-1 0 1</breakpoints><values>17.7 0 -17.7</values></table>
+  </control_channel>
+  <control_channel name="elevator-trim" input="controls/elevator-trim" output="surfaces/elevator-trim" unit="deg">
+    <table><breakpoints of="input">-1 0 1</breakpoints><values>-22 0 19</values></table>
+  </control_channel>
+  <control_channel name="flaps" input="controls/flaps" output="surfaces/flaps" unit="deg">
+    <table><breakpoints of="input">0 1</breakpoints><values>0 30</values></table>
+  </control_channel>
+  <control_channel name="nose-wheel" input="controls/rudder" output="surfaces/nose-wheel" unit="deg">
+    <table><breakpoints of="input">-1 0 1</breakpoints><values>-10 0 10</values></table>
+  </control_channel>
+  <!-- Crew, passengers and baggage (MScSim stations). -->
+  <point_mass name="pilot" mass="payload/pilot"><location unit="m">0.1 -0.3 0</location></point_mass>
+  <point_mass name="copilot" mass="payload/copilot"><location unit="m">0.1 0.3 0</location></point_mass>
+  <point_mass name="passengers" mass="payload/passengers"><location unit="m">-0.8 0 0</location></point_mass>
+  <point_mass name="baggage" mass="payload/baggage"><location unit="m">-1.7 0 0.1</location></point_mass>
+  <piston_engine name="engine" throttle="controls/throttle" mixture="controls/mixture">
+    <max_power unit="kW">134.2</max_power>
+    <max_rpm unit="rpm">2700</max_rpm>
+    <sfc unit="g/W*h">0.2534</sfc>
+    <inertia unit="kg*m2">2.0</inertia>
+    <initial_rpm unit="rpm">1000</initial_rpm>
+    <!-- Calibrated (README): no extra friction term; power scales with charge density; the throttle
+         plate sets the manifold pressure in proportion (idle about 9 inHg at sea level). -->
+    <throttle_map><breakpoints of="throttle">0 1</breakpoints><values>0.3 1</values></throttle_map>
+    <friction_coefficient>0</friction_coefficient>
+    <temperature_exponent>1</temperature_exponent>
+    <fuel_air_ratio><breakpoints of="mixture">0 1</breakpoints><values>0.04 0.08</values></fuel_air_ratio>
+    <power_factor>
+      <breakpoints of="fuel_air_ratio">0.05 0.06 0.07 0.08 0.09 0.10 0.11 0.12 0.13</breakpoints>
+      <values>0 0.87 0.97 1.00 0.98 0.96 0.87 0.50 0</values>
+    </power_factor>
+    <propeller rotation="clockwise">
+      <diameter unit="m">1.93</diameter>
+      <position unit="m">2.06 0 0</position>
+      <inertia unit="kg*m2">0.8</inertia>
+      <thrust_coefficient factor="0.9">
+        <breakpoints of="advance_ratio">0 0.1 0.2 0.3 0.4 0.5 0.6 0.7 0.8 0.9 1 1.1 1.2 1.3 1.4 1.5 1.6 1.7 1.8 1.9 2 2.5 3 3.5 4 4.5 5</breakpoints>
+        <values>0.104 0.104 0.103 0.101 0.093 0.081 0.069 0.055 0.039 0.023 0.007 -0.008 -0.024 -0.04 -0.055 -0.07 -0.084 -0.098 -0.112 -0.126 -0.139 -0.21 -0.284 -0.366 -0.454 -0.564 -0.673</values>
+      </thrust_coefficient>
+      <power_coefficient>
+        <breakpoints of="advance_ratio">0 0.1 0.2 0.3 0.4 0.5 0.6 0.7 0.8 0.9 1 1.1 1.2 1.3 1.4 1.5 1.6 1.7 1.8 1.9 2 2.5 3 3.5 4 4.5 5</breakpoints>
+        <values>0.066 0.065 0.064 0.062 0.06 0.058 0.054 0.047 0.037 0.025 0.011 -0.005 -0.02 -0.033 -0.044 -0.054 -0.064 -0.074 -0.084 -0.095 -0.106 -0.165 -0.232 -0.307 -0.387 -0.481 -0.575</values>
+      </power_coefficient>
+    </propeller>
+  </piston_engine>
+  <!-- Wing tanks, selector on BOTH. -->
+  <fuel_tank name="tanks" flow="propulsion/engine/fuel-flow">
+    <compartment name="left">
+      <location unit="m">-0.2 -0.2 -0.7</location>
+      <capacity unit="kg">76.3</capacity>
+      <contents unit="kg">50.5</contents>
+    </compartment>
+    <compartment name="right">
+      <location unit="m">-0.2 0.2 -0.7</location>
+      <capacity unit="kg">76.3</capacity>
+      <contents unit="kg">50.5</contents>
+    </compartment>
+  </fuel_tank>
+  <!-- Landing gear (MScSim): friction per surface of the script's <ground>; the data's mu_roll 0.02 on
+       concrete_dry's 0.0135 is rolling_factor 1.48, mu_s 0.95 / mu_k 0.75 is friction_factor 1.05. -->
+  <wheel name="nose">
+    <attachment unit="m">1.15 0 0</attachment>
+    <unloaded unit="m">1.15 0 1.25</unloaded>
+    <stiffness unit="N/m">3.2e4</stiffness>
+    <damping unit="N*s/m">7.0e3</damping>
+    <friction_factor>1.05</friction_factor>
+    <rolling_factor>1.48</rolling_factor>
+    <steering signal="surfaces/nose-wheel" max="10 deg"/>
+  </wheel>
+  <wheel name="left" brake="controls/brake-left">
+    <attachment unit="m">-0.48 -1.27 0</attachment>
+    <unloaded unit="m">-0.48 -1.27 1.2</unloaded>
+    <stiffness unit="N/m">4.2e4</stiffness>
+    <damping unit="N*s/m">1.0e4</damping>
+    <friction_factor>1.05</friction_factor>
+    <rolling_factor>1.48</rolling_factor>
+  </wheel>
+  <wheel name="right" brake="controls/brake-right">
+    <attachment unit="m">-0.48 1.27 0</attachment>
+    <unloaded unit="m">-0.48 1.27 1.2</unloaded>
+    <stiffness unit="N/m">4.2e4</stiffness>
+    <damping unit="N*s/m">1.0e4</damping>
+    <friction_factor>1.05</friction_factor>
+    <rolling_factor>1.48</rolling_factor>
+  </wheel>
+  <tail_off name="wing">
+    <area unit="m2">16.17</area>
+    <mac unit="m">1.49</mac>
+    <span unit="m">11.0</span>
+    <left>
+      <aero_center unit="m">0.0 -2.58 -0.73</aero_center>
+      <roll><derivative of="surfaces/aileron" unit="1/rad">2.37</derivative></roll>
+    </left>
+    <right>
+      <aero_center unit="m">0.0 2.58 -0.73</aero_center>
+      <roll><derivative of="surfaces/aileron" unit="1/rad">2.37</derivative></roll>
+    </right>
+    <drag>
+        <table>
+          <breakpoints of="alpha" unit="deg">-180.0 -170.0 -160.0 -140.0 -130.0 -120.0 -110.0 -100.0 -90.0 -80.0 -70.0 -60.0 -50.0 -40.0 -30.0 -25.0 -20.0 -17.0 -14.0 -12.0 -10.0 -9.0 -8.0 -7.0 -6.0 -5.0 -4.0 -3.0 -2.0 -1.0 0.0 1.0 2.0 3.0 4.0 5.0 6.0 7.0 8.0 9.0 10.0 11.0 12.0 13.0 14.0 15.0 17.0 20.0 25.0 40.0 50.0 60.0 70.0 80.0 90.0 100.0 110.0 120.0 130.0 140.0 150.0 160.0 170.0 180.0</breakpoints>
+          <values>0.0298 0.0967 0.2776 0.6842 0.8782 1.0930 1.2410 1.4079 1.4391 1.4722 1.3311 1.2737 1.0418 0.7928 0.5500 0.4280 0.3060 0.2303 0.1721 0.1383 0.0835 0.0718 0.0631 0.0520 0.0452 0.0391 0.0341 0.0299 0.0274 0.0260 0.0268 0.0267 0.0291 0.0319 0.0366 0.0417 0.0486 0.0562 0.0644 0.0740 0.0851 0.0969 0.1097 0.1235 0.1368 0.1545 0.1863 0.2641 0.3856 0.7971 1.0567 1.2355 1.5629 1.6306 1.6088 1.5656 1.4494 1.2192 1.0382 0.7815 0.5442 0.2884 0.0986 0.0299</values>
+        </table>
+        <table multiply="surfaces/flaps">
+          <breakpoints of="alpha" unit="deg">-180.0 -120.0 -90.0 -60.0 -30.0 -25.0 -20.0 -17.0 -14.0 -12.0 -10.0 -9.0 -8.0 -7.0 -6.0 -5.0 -4.0 -3.0 -2.0 -1.0 0.0 1.0 2.0 3.0 4.0 5.0 6.0 7.0 8.0 9.0 10.0 11.0 12.0 13.0 14.0 15.0 17.0 20.0 25.0 60.0 90.0 120.0 150.0 180.0</breakpoints>
+          <values unit="1/rad">0.0441 0.0441 -0.0979 -0.2644 -0.1690 -0.1614 -0.1180 -0.0850 -0.0502 -0.0983 -0.0236 -0.0133 -0.0028 0.0104 0.0207 0.0323 0.0411 0.0534 0.0630 0.0732 0.0809 0.0923 0.1004 0.1087 0.1161 0.1236 0.1291 0.1352 0.1410 0.1442 0.1453 0.1455 0.1413 0.1318 0.2143 0.1790 0.1853 0.2133 0.2616 0.2754 0.0194 -0.0695 -0.1833 0.0440</values>
+        </table>
+    </drag>
+    <lift>
+        <table>
+          <breakpoints of="alpha" unit="deg">-180.0 -170.0 -160.0 -140.0 -130.0 -120.0 -110.0 -100.0 -90.0 -80.0 -70.0 -60.0 -50.0 -40.0 -30.0 -25.0 -20.0 -17.0 -14.0 -12.0 -10.0 -9.0 -8.0 -7.0 -6.0 -5.0 -4.0 -3.0 -2.0 -1.0 0.0 1.0 2.0 3.0 4.0 5.0 6.0 7.0 8.0 9.0 10.0 11.0 12.0 13.0 14.0 15.0 17.0 20.0 25.0 40.0 50.0 60.0 70.0 80.0 90.0 100.0 110.0 120.0 130.0 140.0 150.0 160.0 170.0 180.0</breakpoints>
+          <values>-0.171 0.063 0.332 0.510 0.509 0.417 0.264 0.101 -0.087 -0.326 -0.533 -0.737 -0.816 -0.827 -0.771 -0.690 -0.633 -0.575 -0.601 -0.734 -0.639 -0.584 -0.517 -0.445 -0.364 -0.283 -0.200 -0.119 -0.036 0.050 0.137 0.224 0.313 0.401 0.485 0.576 0.654 0.735 0.820 0.898 0.968 1.032 1.096 1.150 1.166 1.196 0.982 0.960 0.813 0.838 0.837 0.741 0.621 0.416 0.085 -0.178 -0.364 -0.500 -0.632 -0.677 -0.657 -0.513 -0.469 -0.172</values>
+        </table>
+        <table multiply="surfaces/flaps">
+          <breakpoints of="alpha" unit="deg">-180.0 -120.0 -90.0 -60.0 -30.0 -25.0 -20.0 -17.0 -14.0 -12.0 -10.0 -9.0 -8.0 -7.0 -6.0 -5.0 -4.0 -3.0 -2.0 -1.0 0.0 1.0 2.0 3.0 4.0 5.0 6.0 7.0 8.0 9.0 10.0 11.0 12.0 13.0 14.0 15.0 17.0 20.0 25.0 60.0 90.0 120.0 150.0 180.0</breakpoints>
+          <values unit="1/rad">-0.289 -0.080 -0.025 0.245 0.469 0.516 0.501 0.510 0.421 0.867 0.971 1.026 1.044 1.080 1.100 1.103 1.107 1.120 1.115 1.119 1.110 1.106 1.098 1.081 1.070 1.059 1.030 1.002 0.978 0.931 0.887 0.846 0.760 0.630 0.131 0.017 0.177 0.298 0.403 0.133 0.021 -0.107 0.029 -0.288</values>
+        </table>
+    </lift>
+    <pitch>
+        <table>
+          <breakpoints of="alpha" unit="deg">-180.0 -170.0 -160.0 -140.0 -130.0 -120.0 -110.0 -100.0 -90.0 -80.0 -70.0 -60.0 -50.0 -40.0 -30.0 -25.0 -20.0 -17.0 -14.0 -12.0 -10.0 -9.0 -8.0 -7.0 -6.0 -5.0 -4.0 -3.0 -2.0 -1.0 0.0 1.0 2.0 3.0 4.0 5.0 6.0 7.0 8.0 9.0 10.0 11.0 12.0 13.0 14.0 15.0 17.0 20.0 25.0 40.0 50.0 60.0 70.0 80.0 90.0 100.0 110.0 120.0 130.0 140.0 150.0 160.0 170.0 180.0</breakpoints>
+          <values>-0.057 0.204 0.308 0.458 0.485 0.488 0.462 0.448 0.424 0.356 0.244 0.217 0.161 0.074 0.011 -0.003 -0.024 -0.056 -0.069 -0.084 -0.117 -0.109 -0.099 -0.092 -0.086 -0.079 -0.075 -0.068 -0.063 -0.060 -0.058 -0.055 -0.055 -0.055 -0.056 -0.058 -0.059 -0.062 -0.066 -0.070 -0.074 -0.076 -0.082 -0.084 -0.079 -0.085 -0.057 -0.065 -0.061 -0.130 -0.213 -0.263 -0.374 -0.410 -0.515 -0.604 -0.630 -0.632 -0.644 -0.609 -0.546 -0.451 -0.378 -0.057</values>
+        </table>
+        <table multiply="surfaces/flaps">
+          <breakpoints of="alpha" unit="deg">-180.0 -120.0 -90.0 -60.0 -30.0 -25.0 -20.0 -17.0 -14.0 -12.0 -10.0 -9.0 -8.0 -7.0 -6.0 -5.0 -4.0 -3.0 -2.0 -1.0 0.0 1.0 2.0 3.0 4.0 5.0 6.0 7.0 8.0 9.0 10.0 11.0 12.0 13.0 14.0 15.0 17.0 20.0 25.0 60.0 90.0 120.0 150.0 180.0</breakpoints>
+          <values unit="1/rad">0.006 -0.065 -0.123 -0.098 -0.183 -0.170 -0.162 -0.147 -0.132 -0.261 -0.190 -0.202 -0.207 -0.219 -0.227 -0.231 -0.233 -0.246 -0.251 -0.259 -0.259 -0.266 -0.269 -0.272 -0.272 -0.275 -0.271 -0.269 -0.266 -0.255 -0.245 -0.239 -0.216 -0.188 -0.168 -0.126 -0.161 -0.181 -0.207 -0.045 0.085 0.061 0.093 0.006</values>
+        </table>
+    </pitch>
+    <ground_effect>
+      <lift><table><breakpoints of="height_agl" unit="m">1.1 4.0</breakpoints><values>1.15 1.00</values></table></lift>
+      <drag><table><breakpoints of="height_agl" unit="m">1.1 4.0</breakpoints><values>1.05 1.00</values></table></drag>
+    </ground_effect>
+    <compressibility max_mach="0.9"/>
+  </tail_off>
+  <stabilizer name="horizontal-tail" type="horizontal">
+    <area unit="m2">2.0</area>
+    <aero_center unit="m">-4.79 0.0 -0.28</aero_center>
+    <incidence unit="deg">-2.5</incidence>
+    <downwash_gradient>0.25</downwash_gradient>
+    <drag>
+        <table>
+          <breakpoints of="alpha" unit="deg">-180.0 -150.0 -120.0 -90.0 -60.0 -50.0 -40.0 -30.0 -25.0 -20.0 -17.0 -16.0 -15.0 -14.0 -13.0 -12.0 -11.0 -10.0 -9.0 -8.0 -7.0 -6.0 -5.0 -4.0 -3.0 -2.0 -1.0 0.0 1.0 2.0 3.0 4.0 5.0 6.0 7.0 8.0 9.0 10.0 11.0 12.0 13.0 14.0 15.0 16.0 17.0 20.0 25.0 30.0 40.0 50.0 60.0 90.0 120.0 150.0 180.0</breakpoints>
+          <values>0.0305 0.6429 1.5804 2.4000 1.5804 1.2300 0.9103 0.6429 0.4134 0.2534 0.1836 0.1640 0.1461 0.1298 0.1150 0.1016 0.0896 0.0788 0.0693 0.0609 0.0536 0.0473 0.0421 0.0379 0.0347 0.0323 0.0310 0.0305 0.0310 0.0323 0.0347 0.0379 0.0421 0.0473 0.0536 0.0609 0.0693 0.0788 0.0896 0.1016 0.1150 0.1298 0.1461 0.1640 0.1836 0.2534 0.4134 0.6429 0.9103 1.2300 1.5804 2.4000 1.5804 0.6429 0.0305</values>
+        </table>
+        <!-- 0.35 per rad of |elevator| -->
+        <table>
+          <breakpoints of="surfaces/elevator" unit="deg">-28 0 23</breakpoints>
+          <values>0.1710423 0 0.1404990</values>
+        </table>
+    </drag>
+    <lift>
+        <table>
+          <breakpoints of="alpha" unit="deg">-180.0 -150.0 -120.0 -90.0 -60.0 -50.0 -40.0 -30.0 -25.0 -20.0 -17.0 -16.0 -15.0 -14.0 -13.0 -12.0 -11.0 -10.0 -9.0 -8.0 -7.0 -6.0 -5.0 -4.0 -3.0 -2.0 -1.0 0.0 1.0 2.0 3.0 4.0 5.0 6.0 7.0 8.0 9.0 10.0 11.0 12.0 13.0 14.0 15.0 16.0 17.0 20.0 25.0 30.0 40.0 50.0 60.0 90.0 120.0 150.0 180.0</breakpoints>
+          <values>0.000 1.093 1.441 0.000 -1.441 -1.524 -1.408 -1.093 -1.287 -1.208 -1.027 -0.967 -0.906 -0.846 -0.785 -0.725 -0.665 -0.604 -0.544 -0.483 -0.423 -0.363 -0.302 -0.242 -0.181 -0.121 -0.060 0.000 0.063 0.125 0.188 0.250 0.313 0.375 0.438 0.500 0.563 0.625 0.688 0.750 0.813 0.875 0.938 1.000 1.063 1.250 1.563 1.710 1.510 1.416 1.550 0.000 -1.550 -1.710 0.000</values>
+        </table>
+        <derivative of="surfaces/elevator" unit="1/rad">3.19</derivative>
+        <derivative of="surfaces/elevator-trim" unit="1/rad">0.9</derivative>
+    </lift>
+    <ground_effect>
+      <lift><table><breakpoints of="height_agl" unit="m">1.1 4.0</breakpoints><values>1.15 1.00</values></table></lift>
+      <drag><table><breakpoints of="height_agl" unit="m">1.1 4.0</breakpoints><values>1.05 1.00</values></table></drag>
+    </ground_effect>
+    <compressibility max_mach="0.9"/>
+  </stabilizer>
+  <stabilizer name="vertical-tail" type="vertical">
+    <area unit="m2">1.04</area>
+    <aero_center unit="m">-4.79 0.0 -0.40</aero_center>
+    <drag>
+        <table>
+          <breakpoints of="beta" unit="deg">-90.0 -70.0 -50.0 -30.0 -20.0 -14.0 -8.0 -4.0 0.0 4.0 8.0 14.0 20.0 30.0 50.0 70.0 90.0</breakpoints>
+          <values>2.7200 2.6034 1.8990 0.9583 0.5551 0.2681 0.1079 0.0546 0.0374 0.0546 0.1079 0.2681 0.5551 0.9583 1.8990 2.6034 2.7200</values>
+        </table>
+        <!-- 1.15 per rad of |rudder| -->
+        <table>
+          <breakpoints of="surfaces/rudder" unit="deg">-17.7 0 17.7</breakpoints>
+          <values>0.3552618 0 0.3552618</values>
+        </table>
+    </drag>
+    <side>
+        <table>
+          <breakpoints of="beta" unit="deg">-90.0 -60.0 -45.0 -30.0 -15.0 0.0 15.0 30.0 45.0 60.0 90.0</breakpoints>
+          <values>0.000 1.840 2.022 1.711 0.975 0.000 -0.975 -1.711 -2.022 -1.840 0.000</values>
+        </table>
+        <derivative of="surfaces/rudder" unit="1/rad">1.35</derivative>
+    </side>
+    <ground_effect>
+      <lift><table><breakpoints of="height_agl" unit="m">1.1 4.0</breakpoints><values>1.15 1.00</values></table></lift>
+      <drag><table><breakpoints of="height_agl" unit="m">1.1 4.0</breakpoints><values>1.05 1.00</values></table></drag>
+    </ground_effect>
+    <compressibility max_mach="0.9"/>
+  </stabilizer>
+  </components>
+</aircraft>
