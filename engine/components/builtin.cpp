@@ -1,6 +1,7 @@
 #include "components/aero/aerodynamics.h"
 #include "components/aero/aircraft_aerodynamics.h"
 #include "components/controls/control_channel.h"
+#include "components/fcs/fcs.h"
 #include "components/gear/landing_gear.h"
 #include "components/mass/mass_items.h"
 #include "components/propulsion/propulsion.h"
@@ -16,6 +17,7 @@ void register_builtin_components(Registry& registry)
     register_mass_items(registry);
     register_control_channels(registry);
     register_landing_gear(registry);
+    register_fcs_components(registry);
 }
 
 } // namespace kestrel
