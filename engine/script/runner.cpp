@@ -159,6 +159,18 @@ RunResult run_scenario(const Scenario& s, Simulation& sim, const std::filesystem
     RunResult result;
     const auto wall_start = std::chrono::steady_clock::now();
     sim.reset(s.initial, s.start_time);
+    if (s.trim) {
+        const TrimResult t = trim(sim, s.initial, *s.trim, s.start_time);
+        if (log)
+            *log << "trim (" << trim_mode_name(s.trim->mode) << "): "
+                 << (t.ok ? "converged" : "failed") << " in " << t.iterations << " iterations, largest residual "
+                 << t.residual << (t.ok ? "" : "; " + t.message) << "\n";
+        if (!t.ok) {
+            result.failure = "the trim failed: " + t.message;
+            return result;
+        }
+        apply_trim(sim, t, s.start_time);
+    }
 
     std::vector<std::unique_ptr<CsvWriter>> writers;
     for (const auto& o : s.outputs) {

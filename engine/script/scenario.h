@@ -5,6 +5,7 @@
 #include "script/condition.h"
 #include "sim/environment.h"
 #include "sim/initial_conditions.h"
+#include "sim/trim.h"
 #include "sim/vehicle.h"
 #include "xml/units.h"
 
@@ -60,6 +61,7 @@ struct Scenario {
     std::shared_ptr<const Vehicle> vehicle;
     Environment environment;
     InitialConditions initial;
+    std::optional<TrimTarget> trim; // <trim>: the run starts from the trimmed state
     double start_time = 0.0;
     double step = 0.01;
     std::uint64_t step_count = 0; // steps from start to end

@@ -1,6 +1,7 @@
 #include "components/registry.h"
 #include "script/scenario.h"
 #include "script/event_reader.h"
+#include "script/trim_reader.h"
 #include "script/world_reader.h"
 
 #include <algorithm>
@@ -204,6 +205,8 @@ Scenario load_scenario(const std::filesystem::path& path, const Registry& regist
     const auto initial = root.required_child("initial");
     s.initial = read_initial(initial);
     read_state_values(initial, *s.vehicle, s.initial);
+    if (auto t = root.child("trim"))
+        s.trim = read_trim(*t, *s.vehicle);
     if (auto ground = root.child("ground")) {
         if (ground->attribute("elevation"))
             s.environment.ground.elevation = ground->attribute_quantity("elevation", dim::length);

@@ -15,7 +15,8 @@ void usage(std::ostream& out)
            "  run [SCRIPT] [--out DIR]     fly a script (default: the bundled default scenario),\n"
            "                               write its CSV outputs under DIR (default: out/)\n"
            "  signals FILE                 list every signal of an aircraft or script, with its SI unit\n"
-           "  compare RUN.csv REF.csv ...  compare an output with a reference (kestrel compare --help)\n";
+           "  compare RUN.csv REF.csv ...  compare an output with a reference (kestrel compare --help)\n"
+           "  trim SCRIPT [--fly SECONDS]  trim a script's aircraft per its <trim> and print the result\n";
 }
 
 } // namespace
@@ -36,6 +37,8 @@ int main(int argc, char** argv)
             return command_signals(args);
         if (command == "compare")
             return command_compare(args);
+        if (command == "trim")
+            return command_trim(args);
     } catch (const std::exception& e) {
         // Every expected failure is reported by the commands; this is the last line of defence.
         std::cerr << "kestrel: error: " << e.what() << "\n";

@@ -1,0 +1,132 @@
+#include "script/trim_reader.h"
+
+#include <cmath>
+#include <set>
+
+namespace kestrel {
+namespace {
+
+SignalId input_signal(const XmlNode& node, const Vehicle& vehicle, const char* what)
+{
+    const std::string name = node.required_attribute("signal");
+    const auto id = vehicle.signals.find(name);
+    if (!id)
+        node.fail(unknown_signal_message(vehicle.signals, name));
+    if (vehicle.signals.info(*id).access != SignalAccess::input)
+        node.fail("signal '" + name + "' is computed by the engine; a trim " + what +
+                  " must be an input declared in the aircraft's <inputs>");
+    return *id;
+}
+
+void forbid(const XmlNode& node, const char* attribute, const std::string& why)
+{
+    if (node.attribute(attribute))
+        node.fail(std::string("attribute '") + attribute + "' " + why);
+}
+
+} // namespace
+
+TrimTarget read_trim(const XmlNode& node, const Vehicle& vehicle)
+{
+    using Mode = TrimTarget::Mode;
+    TrimTarget t;
+    const std::string mode = node.choice_attribute("mode", {"level", "climb", "turn", "ground"}, nullptr);
+    t.mode = mode == "level" ? Mode::level : mode == "climb" ? Mode::climb : mode == "turn" ? Mode::turn : Mode::ground;
+    const bool ground = t.mode == Mode::ground;
+
+    if (ground) {
+        for (const char* a : {"airspeed", "calibrated_airspeed", "sideslip", "axes"})
+            forbid(node, a, "has no meaning on the ground (mode=\"ground\" trims height, pitch and roll at rest)");
+    } else {
+        const bool tas = node.attribute("airspeed").has_value(), cas = node.attribute("calibrated_airspeed").has_value();
+        if (tas == cas)
+            node.fail("a " + mode + " trim needs either airspeed (true) or calibrated_airspeed, not both");
+        t.airspeed_kind = cas ? TrimTarget::Airspeed::calibrated : TrimTarget::Airspeed::true_airspeed;
+        t.airspeed = node.attribute_quantity(cas ? "calibrated_airspeed" : "airspeed", dim::velocity);
+        if (!(t.airspeed > 0.0))
+            node.fail("the airspeed must be positive");
+        const std::string axes = node.choice_attribute("axes", {"auto", "all", "longitudinal"}, "auto");
+        t.axes = axes == "all" ? TrimTarget::Axes::all
+                 : axes == "longitudinal" ? TrimTarget::Axes::longitudinal : TrimTarget::Axes::automatic;
+        if (t.mode == Mode::turn && t.axes == TrimTarget::Axes::longitudinal)
+            node.fail("a turn balances all six axes; axes=\"longitudinal\" is only for level flight and climbs");
+    }
+    if (node.attribute("height"))
+        t.height = node.attribute_quantity("height", dim::length);
+    if (t.height && *t.height < -10000.0)
+        node.fail("height must be at least -10 km");
+    if (node.attribute("heading"))
+        t.heading = node.attribute_quantity("heading", dim::angle);
+    if (t.mode == Mode::turn) {
+        t.bank = node.attribute_quantity("bank", dim::angle);
+        if (!(std::abs(t.bank) < t.max_roll))
+            node.fail("bank must lie within ±85°");
+        forbid(node, "sideslip", "has no meaning in a turn: a coordinated turn has no sideslip");
+    } else {
+        forbid(node, "bank", "is for mode=\"turn\"");
+        if (!ground && node.attribute("sideslip"))
+            t.sideslip = node.attribute_quantity("sideslip", dim::angle);
+        if (!(std::abs(t.sideslip) < 1.0))
+            node.fail("sideslip must lie within about ±57° (1 rad)");
+    }
+    if (node.attribute("tolerance")) {
+        t.tolerance = node.attribute_quantity("tolerance", dim::none);
+        if (!(*t.tolerance > 0.0))
+            node.fail("tolerance must be positive");
+    }
+    if (const auto it = node.attribute("max_iterations")) {
+        const auto n = parse_number(*it);
+        if (!n || *n != std::floor(*n) || *n < 1 || *n > 10000)
+            node.fail("max_iterations must be a whole number from 1 to 10000, got '" + *it + "'");
+        t.max_iterations = static_cast<int>(*n);
+    }
+
+    std::set<SignalId> seen;
+    for (const auto& c : node.children("control")) {
+        if (ground)
+            c.fail("a ground trim holds the controls; give their values with <set signal=\"…\" value=\"…\"/>");
+        TrimControl tc;
+        tc.signal = input_signal(c, vehicle, "control");
+        const SignalInfo& info = vehicle.signals.info(tc.signal);
+        if (!seen.insert(tc.signal).second)
+            c.fail("signal '" + info.name + "' appears twice in this <trim>");
+        tc.min = c.attribute_quantity("min", info.dim);
+        tc.max = c.attribute_quantity("max", info.dim);
+        if (!(tc.min < tc.max))
+            c.fail("min (" + c.required_attribute("min") + ") must be less than max (" + c.required_attribute("max") + ")");
+        if (c.attribute("initial")) {
+            tc.initial = c.attribute_quantity("initial", info.dim);
+            if (*tc.initial < tc.min || *tc.initial > tc.max)
+                c.fail("initial (" + c.required_attribute("initial") + ") must lie within min and max");
+        }
+        t.controls.push_back(tc);
+    }
+    for (const auto& s : node.children("set")) {
+        TrimSetting ts;
+        ts.signal = input_signal(s, vehicle, "setting");
+        const SignalInfo& info = vehicle.signals.info(ts.signal);
+        if (!seen.insert(ts.signal).second)
+            s.fail("signal '" + info.name + "' appears twice in this <trim>");
+        ts.value = s.attribute_quantity("value", info.dim);
+        t.settings.push_back(ts);
+    }
+    const auto& states = vehicle.component_state_info;
+    for (const auto& h : node.children("hold")) {
+        const std::string name = h.required_attribute("state");
+        std::size_t index = states.size();
+        for (std::size_t i = 0; i < states.size(); ++i)
+            if (states[i].name == name)
+                index = i;
+        if (index == states.size()) {
+            std::string known;
+            for (const auto& s : states)
+                known += (known.empty() ? "" : ", ") + s.name;
+            h.fail("the aircraft has no state '" + name + "'" +
+                   (known.empty() ? std::string("; it has no component states") : "; its states: " + known));
+        }
+        t.held_states.push_back(index);
+    }
+    return t;
+}
+
+} // namespace kestrel

@@ -1,0 +1,13 @@
+// Reads a script's <trim> element (schemas/trim.md) into a TrimTarget, every signal resolved against
+// the vehicle. Throws LoadError at the offending element for any bad input.
+#pragma once
+
+#include "sim/trim.h"
+#include "sim/vehicle.h"
+#include "xml/document.h"
+
+namespace kestrel {
+
+TrimTarget read_trim(const XmlNode& node, const Vehicle& vehicle);
+
+} // namespace kestrel
