@@ -29,17 +29,98 @@
     <signal name="controls/mixture" initial="1" description="0 cut-off ... 1 full rich"/>
     <signal name="controls/brake-left" description="left toe brake, 0 ... 1"/>
     <signal name="controls/brake-right" description="right toe brake, 0 ... 1"/>
+    <signal name="autopilot/wing-leveler" description="1 engages the wing leveler"/>
+    <signal name="autopilot/heading-hold" description="1 engages heading hold (with the wing leveler's roll loop)"/>
+    <signal name="autopilot/heading" unit="deg" description="heading to hold, true"/>
+    <signal name="autopilot/altitude-hold" description="1 engages altitude hold (by elevator, through a climb-rate loop)"/>
+    <signal name="autopilot/altitude" unit="ft" description="height above the ellipsoid to hold"/>
+    <signal name="autopilot/airspeed-hold-pitch" description="1 holds the airspeed by pitch (climbs, glides)"/>
+    <signal name="autopilot/airspeed-hold-throttle" description="1 holds the airspeed by throttle"/>
+    <signal name="autopilot/airspeed" unit="kt" description="calibrated airspeed to hold"/>
+    <signal name="autopilot/vertical-speed-hold" description="1 holds the climb rate autopilot/vertical-speed"/>
+    <signal name="autopilot/vertical-speed" unit="ft/min" description="climb rate to hold"/>
     <signal name="payload/pilot" unit="kg" initial="86" description="left front seat"/>
     <signal name="payload/copilot" unit="kg" initial="86" description="right front seat"/>
     <signal name="payload/passengers" unit="kg" initial="120" description="rear seats"/>
     <signal name="payload/baggage" unit="kg" initial="10" description="baggage area"/>
   </inputs>
   <components>
+  <!-- Autopilot, written only with control-system components (schemas/fcs.md). Each mode is engaged by
+       an input (0 or 1) and has its target in an input. Outer loops command attitude, inner loops the
+       controls; an engaged loop's output adds to the pilot's input before the control channels; a loop
+       that is off holds its integrator at zero. -->
+  <sum name="ap-roll-engaged" unit=""><input>autopilot/wing-leveler</input><input>autopilot/heading-hold</input></sum>
+  <limiter name="ap-roll-engage" unit=""><input>fcs/ap-roll-engaged</input><min>0</min><max>1</max></limiter>
+  <sum name="ap-roll-off" unit=""><input weight="-1">fcs/ap-roll-engage</input><bias>1</bias></sum>
+  <sum name="ap-pitch-engaged" unit=""><input>autopilot/altitude-hold</input><input>autopilot/airspeed-hold-pitch</input><input>autopilot/vertical-speed-hold</input></sum>
+  <limiter name="ap-pitch-engage" unit=""><input>fcs/ap-pitch-engaged</input><min>0</min><max>1</max></limiter>
+  <sum name="ap-pitch-off" unit=""><input weight="-1">fcs/ap-pitch-engage</input><bias>1</bias></sum>
+  <sum name="ap-airspeed-pitch-off" unit=""><input weight="-1">autopilot/airspeed-hold-pitch</input><bias>1</bias></sum>
+  <sum name="ap-airspeed-throttle-off" unit=""><input weight="-1">autopilot/airspeed-hold-throttle</input><bias>1</bias></sum>
+  <!-- Heading hold: the heading error, wrapped into ±180°, commands up to ±20° of bank. -->
+  <sum name="ap-heading-error" unit="rad"><input>autopilot/heading</input><input weight="-1">attitude/yaw</input></sum>
+  <table name="ap-heading-wrap" unit="rad">
+    <breakpoints of="fcs/ap-heading-error">-6.2831853 -3.1415927 -3.1415926 3.1415926 3.1415927 6.2831853</breakpoints>
+    <values>0 3.1415927 -3.1415926 3.1415926 -3.1415927 0</values>
+  </table>
+  <gain name="ap-bank-from-heading" unit="rad"><input>fcs/ap-heading-wrap</input><gain>1.0</gain></gain>
+  <limiter name="ap-bank-limit" unit="rad"><input>fcs/ap-bank-from-heading</input><min unit="deg">-20</min><max unit="deg">20</max></limiter>
+  <product name="ap-bank-command" unit="rad"><input>fcs/ap-bank-limit</input><input>autopilot/heading-hold</input></product>
+  <!-- Wing leveler / bank hold: roll attitude error to aileron, with roll-rate damping. -->
+  <sum name="ap-roll-error" unit="rad"><input>fcs/ap-bank-command</input><input weight="-1">attitude/roll</input></sum>
+  <pid name="ap-roll" unit="">
+    <input>fcs/ap-roll-error</input>
+    <kp>1.2</kp><ki>0.1</ki><kd>0.25</kd>
+    <measurement>attitude/roll</measurement>
+    <derivative_filter unit="s">0.1</derivative_filter>
+    <min>-0.6</min><max>0.6</max>
+    <reset>fcs/ap-roll-off</reset>
+  </pid>
+  <product name="ap-aileron" unit=""><input>fcs/ap-roll</input><input>fcs/ap-roll-engage</input></product>
+  <sum name="aileron-command" unit=""><input>controls/aileron</input><input>fcs/ap-aileron</input></sum>
+  <!-- Altitude hold: the height error commands a climb rate, at most 700 ft/min either way. -->
+  <sum name="ap-altitude-error" unit="m"><input>autopilot/altitude</input><input weight="-1">position/height</input></sum>
+  <gain name="ap-climb-from-altitude" unit="m/s"><input>fcs/ap-altitude-error</input><gain>0.16</gain></gain>
+  <limiter name="ap-climb-limit" unit="m/s"><input>fcs/ap-climb-from-altitude</input><min unit="ft/min">-700</min><max unit="ft/min">700</max></limiter>
+  <product name="ap-climb-a" unit="m/s"><input>fcs/ap-climb-limit</input><input>autopilot/altitude-hold</input></product>
+  <!-- Airspeed hold by pitch: too fast climbs more, too slow climbs less (the integral holds the climb). -->
+  <sum name="ap-airspeed-error" unit="m/s"><input>autopilot/airspeed</input><input weight="-1">velocity/calibrated-airspeed</input></sum>
+  <pid name="ap-climb-from-airspeed" unit="m/s">
+    <input>fcs/ap-airspeed-error</input>
+    <kp>-0.8</kp><ki>-0.12</ki>
+    <min unit="ft/min">-2000</min><max unit="ft/min">2000</max>
+    <reset>fcs/ap-airspeed-pitch-off</reset>
+  </pid>
+  <product name="ap-climb-v" unit="m/s"><input>fcs/ap-climb-from-airspeed</input><input>autopilot/airspeed-hold-pitch</input></product>
+  <product name="ap-climb-s" unit="m/s"><input>autopilot/vertical-speed</input><input>autopilot/vertical-speed-hold</input></product>
+  <sum name="ap-climb-command" unit="m/s"><input>fcs/ap-climb-a</input><input>fcs/ap-climb-v</input><input>fcs/ap-climb-s</input></sum>
+  <!-- Climb-rate loop: climb-rate error to elevator (positive elevator is nose down), pitch-rate damping. -->
+  <sum name="ap-climb-error" unit="m/s"><input>fcs/ap-climb-command</input><input weight="-1">velocity/climb-rate</input></sum>
+  <pid name="ap-pitch" unit="">
+    <input>fcs/ap-climb-error</input>
+    <kp>-0.02</kp><ki>-0.006</ki>
+    <min>-1</min><max>1</max>
+    <reset>fcs/ap-pitch-off</reset>
+  </pid>
+  <gain name="ap-pitch-damper" unit=""><input>rates/q</input><gain>0.4</gain></gain>
+  <sum name="ap-pitch-out" unit=""><input>fcs/ap-pitch</input><input>fcs/ap-pitch-damper</input></sum>
+  <product name="ap-elevator" unit=""><input>fcs/ap-pitch-out</input><input>fcs/ap-pitch-engage</input></product>
+  <sum name="elevator-command" unit=""><input>controls/elevator</input><input>fcs/ap-elevator</input></sum>
+  <!-- Airspeed hold by throttle. -->
+  <pid name="ap-throttle-from-airspeed" unit="">
+    <input>fcs/ap-airspeed-error</input>
+    <kp>0.15</kp><ki>0.03</ki>
+    <min>-1</min><max>1</max>
+    <reset>fcs/ap-airspeed-throttle-off</reset>
+  </pid>
+  <product name="ap-throttle" unit=""><input>fcs/ap-throttle-from-airspeed</input><input>autopilot/airspeed-hold-throttle</input></product>
+  <sum name="throttle-command" unit=""><input>controls/throttle</input><input>fcs/ap-throttle</input></sum>
+  <limiter name="throttle-lever" unit=""><input>fcs/throttle-command</input><min>0</min><max>1</max></limiter>
   <!-- Control channels: travel of the C172 surfaces (MScSim). -->
-  <control_channel name="elevator" input="controls/elevator" output="surfaces/elevator" unit="deg">
+  <control_channel name="elevator" input="fcs/elevator-command" output="surfaces/elevator" unit="deg">
     <table><breakpoints of="input">-1 0 1</breakpoints><values>-28 0 23</values></table>
   </control_channel>
-  <control_channel name="aileron" input="controls/aileron" output="surfaces/aileron" unit="deg">
+  <control_channel name="aileron" input="fcs/aileron-command" output="surfaces/aileron" unit="deg">
     <table><breakpoints of="input">-1 0 1</breakpoints><values>-17.5 0 17.5</values></table>
   </control_channel>
   <!-- A positive rudder deflection is trailing edge left (nose left), so the right pedal deflects it negative. -->
@@ -60,7 +141,7 @@
   <point_mass name="copilot" mass="payload/copilot"><location unit="m">0.1 0.3 0</location></point_mass>
   <point_mass name="passengers" mass="payload/passengers"><location unit="m">-0.8 0 0</location></point_mass>
   <point_mass name="baggage" mass="payload/baggage"><location unit="m">-1.7 0 0.1</location></point_mass>
-  <piston_engine name="engine" throttle="controls/throttle" mixture="controls/mixture">
+  <piston_engine name="engine" throttle="fcs/throttle-lever" mixture="controls/mixture">
     <max_power unit="kW">134.2</max_power>
     <max_rpm unit="rpm">2700</max_rpm>
     <sfc unit="g/W*h">0.2534</sfc>
@@ -80,7 +161,7 @@
       <diameter unit="m">1.93</diameter>
       <position unit="m">2.06 0 0</position>
       <inertia unit="kg*m2">0.8</inertia>
-      <thrust_coefficient factor="0.9">
+      <thrust_coefficient>
         <breakpoints of="advance_ratio">0 0.1 0.2 0.3 0.4 0.5 0.6 0.7 0.8 0.9 1 1.1 1.2 1.3 1.4 1.5 1.6 1.7 1.8 1.9 2 2.5 3 3.5 4 4.5 5</breakpoints>
         <values>0.104 0.104 0.103 0.101 0.093 0.081 0.069 0.055 0.039 0.023 0.007 -0.008 -0.024 -0.04 -0.055 -0.07 -0.084 -0.098 -0.112 -0.126 -0.139 -0.21 -0.284 -0.366 -0.454 -0.564 -0.673</values>
       </thrust_coefficient>
@@ -153,13 +234,14 @@
         </table>
     </drag>
     <lift>
+        <!-- calibrated from 9 to 20 deg: see README -->
         <table>
-          <breakpoints of="alpha" unit="deg">-180.0 -170.0 -160.0 -140.0 -130.0 -120.0 -110.0 -100.0 -90.0 -80.0 -70.0 -60.0 -50.0 -40.0 -30.0 -25.0 -20.0 -17.0 -14.0 -12.0 -10.0 -9.0 -8.0 -7.0 -6.0 -5.0 -4.0 -3.0 -2.0 -1.0 0.0 1.0 2.0 3.0 4.0 5.0 6.0 7.0 8.0 9.0 10.0 11.0 12.0 13.0 14.0 15.0 17.0 20.0 25.0 40.0 50.0 60.0 70.0 80.0 90.0 100.0 110.0 120.0 130.0 140.0 150.0 160.0 170.0 180.0</breakpoints>
-          <values>-0.171 0.063 0.332 0.510 0.509 0.417 0.264 0.101 -0.087 -0.326 -0.533 -0.737 -0.816 -0.827 -0.771 -0.690 -0.633 -0.575 -0.601 -0.734 -0.639 -0.584 -0.517 -0.445 -0.364 -0.283 -0.200 -0.119 -0.036 0.050 0.137 0.224 0.313 0.401 0.485 0.576 0.654 0.735 0.820 0.898 0.968 1.032 1.096 1.150 1.166 1.196 0.982 0.960 0.813 0.838 0.837 0.741 0.621 0.416 0.085 -0.178 -0.364 -0.500 -0.632 -0.677 -0.657 -0.513 -0.469 -0.172</values>
+          <breakpoints of="alpha" unit="deg">-180.0 -170.0 -160.0 -140.0 -130.0 -120.0 -110.0 -100.0 -90.0 -80.0 -70.0 -60.0 -50.0 -40.0 -30.0 -25.0 -20.0 -17.0 -14.0 -12.0 -10.0 -9.0 -8.0 -7.0 -6.0 -5.0 -4.0 -3.0 -2.0 -1.0 0.0 1.0 2.0 3.0 4.0 5.0 6.0 7.0 8.0 9.0 10.0 11.0 12.0 13.0 14.0 15.0 16.0 17.0 18.0 20.0 25.0 40.0 50.0 60.0 70.0 80.0 90.0 100.0 110.0 120.0 130.0 140.0 150.0 160.0 170.0 180.0</breakpoints>
+          <values>-0.171 0.063 0.332 0.510 0.509 0.417 0.264 0.101 -0.087 -0.326 -0.533 -0.737 -0.816 -0.827 -0.771 -0.690 -0.633 -0.575 -0.601 -0.734 -0.639 -0.584 -0.517 -0.445 -0.364 -0.283 -0.200 -0.119 -0.036 0.050 0.137 0.224 0.313 0.401 0.485 0.576 0.654 0.735 0.820 0.903 0.986 1.069 1.152 1.235 1.318 1.400 1.470 1.500 1.300 1.100 0.813 0.838 0.837 0.741 0.621 0.416 0.085 -0.178 -0.364 -0.500 -0.632 -0.677 -0.657 -0.513 -0.469 -0.172</values>
         </table>
         <table multiply="surfaces/flaps">
           <breakpoints of="alpha" unit="deg">-180.0 -120.0 -90.0 -60.0 -30.0 -25.0 -20.0 -17.0 -14.0 -12.0 -10.0 -9.0 -8.0 -7.0 -6.0 -5.0 -4.0 -3.0 -2.0 -1.0 0.0 1.0 2.0 3.0 4.0 5.0 6.0 7.0 8.0 9.0 10.0 11.0 12.0 13.0 14.0 15.0 17.0 20.0 25.0 60.0 90.0 120.0 150.0 180.0</breakpoints>
-          <values unit="1/rad">-0.289 -0.080 -0.025 0.245 0.469 0.516 0.501 0.510 0.421 0.867 0.971 1.026 1.044 1.080 1.100 1.103 1.107 1.120 1.115 1.119 1.110 1.106 1.098 1.081 1.070 1.059 1.030 1.002 0.978 0.931 0.887 0.846 0.760 0.630 0.131 0.017 0.177 0.298 0.403 0.133 0.021 -0.107 0.029 -0.288</values>
+          <values unit="1/rad">-0.289 -0.080 -0.025 0.245 0.469 0.516 0.501 0.510 0.421 0.867 0.971 1.026 1.044 1.080 1.100 1.103 1.107 1.120 1.115 1.119 1.110 1.106 1.098 1.081 1.070 1.059 1.030 1.002 0.978 0.931 0.887 0.846 0.800 0.800 0.760 0.700 0.500 0.300 0.403 0.133 0.021 -0.107 0.029 -0.288</values>
         </table>
     </lift>
     <pitch>
@@ -235,5 +317,12 @@
     </ground_effect>
     <compressibility max_mach="0.9"/>
   </stabilizer>
+  <!-- Fixed landing gear, struts and cooling drag, absent from the MScSim tables (README). -->
+  <fuselage name="gear-drag">
+    <area unit="m2">16.17</area>
+    <length unit="m">1.49</length>
+    <aero_center unit="m">-0.2 0 0.8</aero_center>
+    <drag><constant>0.007</constant></drag>
+  </fuselage>
   </components>
 </aircraft>
