@@ -26,9 +26,19 @@ foreach(n RANGE 1 6)
   set_tests_properties("${name}" PROPERTIES SKIP_REGULAR_EXPRESSION "KESTREL-SKIP")
 endforeach()
 
-add_test(NAME "kestrel run with no script flies the bundled default and writes out/"
-         COMMAND bash -c "rm -rf out && \"$<TARGET_FILE:kestrel>\" run && test -s out/atmos_06.csv"
+add_test(NAME "kestrel run with no script flies the bundled default (the C172 takeoff) and writes out/"
+         COMMAND bash -c "rm -rf out && \"$<TARGET_FILE:kestrel>\" run && test -s out/c172_takeoff.csv"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
+# End to end: every C172 script flies through the command line to its end.
+foreach(script takeoff climb cruise stall_flaps_up stall_flaps_full glide landing)
+  add_test(NAME "the C172 script ${script}.xml flies to its end through kestrel run"
+           COMMAND bash -c "out=$(mktemp -d) && \"$<TARGET_FILE:kestrel>\" run \"${CMAKE_SOURCE_DIR}/scripts/c172/${script}.xml\" --out \"$out\" && test -s \"$out\"/c172_${script}.csv; rc=$?; rm -rf \"$out\"; exit $rc")
+endforeach()
+
+# The benchmarks, each briefly, to prove they run (no timing is asserted).
+add_test(NAME "every benchmark runs"
+         COMMAND $<TARGET_FILE:kestrel_bench> --benchmark_min_time=0.01)
 
 # The README's embedding example, compiled and run as it stands.
 add_executable(kestrel_embed_example ${CMAKE_CURRENT_SOURCE_DIR}/examples/embed.cpp)

@@ -1,7 +1,8 @@
 <?xml version="1.0"?>
 <!-- C172S cruise at 8000 ft pressure altitude, standard day, mixture leaned to best power: trimmed
-     straight and level at the handbook's 124 KTAS, then flown for two minutes on the autopilot
-     (altitude and heading hold). The handbook gives 124 KTAS at 2700 rpm; compare the rpm. -->
+     straight and level at 120 KTAS (nearly full throttle, about 2660 rpm), then flown for two minutes on
+     the autopilot (altitude and heading hold). The handbook gives 124 KTAS at 2700 rpm; Kestrel's fastest
+     level flight there is 120.5 KTAS at 2670 rpm (tests/unit/c172_handbook_test.cpp). -->
 <script name="C172S cruise at 8000 ft">
   <aircraft file="../../aircraft/c172/c172.xml"/>
   <planet model="wgs84"/>
@@ -10,11 +11,11 @@
     <latitude unit="deg">37.6</latitude>
     <longitude unit="deg">-122.4</longitude>
     <height unit="ft">8000</height>
-    <true_airspeed unit="kt">124</true_airspeed>
+    <true_airspeed unit="kt">120</true_airspeed>
     <attitude unit="deg"><yaw>90</yaw></attitude>
     <state name="propulsion/engine/shaft-speed" unit="rpm">2600</state>
   </initial>
-  <trim mode="level" airspeed="124 kt" height="8000 ft" heading="90 deg">
+  <trim mode="level" airspeed="120 kt" height="8000 ft" heading="90 deg">
     <control signal="controls/elevator" min="-1" max="1"/>
     <control signal="controls/throttle" min="0" max="1"/>
     <control signal="controls/aileron" min="-1" max="1"/>

@@ -51,7 +51,7 @@ long allocations_during(const std::function<void()>& work)
 TEST_CASE("an RK4 step, signal reads and input writes allocate nothing on the heap", "[alloc]")
 {
     const auto root = kestrel::test::source_dir();
-    for (const char* aircraft : {"aircraft/nasa/sphere.xml", "aircraft/nasa/brick.xml"}) {
+    for (const char* aircraft : {"aircraft/nasa/sphere.xml", "aircraft/nasa/brick.xml", "aircraft/c172/c172.xml"}) {
         INFO(aircraft);
         auto vehicle = kestrel::load_vehicle(root / aircraft);
         kestrel::Environment env;

@@ -40,7 +40,7 @@ bool bit_identical(const std::vector<double>& a, const std::vector<double>& b)
 TEST_CASE("eight simulations sharing one vehicle on threads match the same runs alone, bit for bit", "[threads]")
 {
     const auto root = kestrel::test::source_dir();
-    for (const char* script : {"scripts/nasa/atmos_03.xml", "scripts/nasa/atmos_06.xml"}) {
+    for (const char* script : {"scripts/nasa/atmos_03.xml", "scripts/nasa/atmos_06.xml", "scripts/c172/cruise.xml"}) {
         INFO(script);
         const Scenario scenario = load_scenario(root / script);
         constexpr int n = 8;
