@@ -1,5 +1,7 @@
 #include "script/event_reader.h"
 
+#include "script/trim_reader.h"
+
 #include <stdexcept>
 
 namespace kestrel {
@@ -80,11 +82,16 @@ EventAction read_action(const XmlNode& a, const Vehicle& vehicle, const std::vec
         }
         return act;
     }
+    if (kind == "trim") {
+        act.kind = EventAction::Kind::trim;
+        act.trim = read_trim(a, vehicle);
+        return act;
+    }
     if (kind == "end") {
         act.kind = EventAction::Kind::end;
         return act;
     }
-    a.fail("unknown action <" + kind + ">; expected <set>, <ramp>, <approach>, <increment>, <notify> or <end>");
+    a.fail("unknown action <" + kind + ">; expected <set>, <ramp>, <approach>, <increment>, <notify>, <trim> or <end>");
 }
 
 } // namespace

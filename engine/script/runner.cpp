@@ -2,6 +2,7 @@
 
 #include "script/csv_writer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -106,6 +107,11 @@ private:
                     *log_ << "t = " << t << " s: end (event '" << e.name << "')\n";
                 return false;
             }
+            if (a.kind == EventAction::Kind::trim) {
+                if (!trim_here(*a.trim))
+                    return false;
+                continue;
+            }
             if (a.kind == EventAction::Kind::notify) {
                 if (log_) {
                     *log_ << "t = " << t << " s: " << (a.message.empty() ? e.name : a.message);
@@ -132,6 +138,44 @@ private:
         return true;
     }
 
+    // Trims from where the aircraft is now (position, heading, component states) and goes on from the
+    // trimmed state at the same time. A failed trim stops the run with the reason.
+    bool trim_here(const TrimTarget& target)
+    {
+        const double t = sim_.time();
+        const auto& cs = sim_.vehicle().core;
+        InitialConditions base = s_.initial;
+        base.position = {sim_.signal(cs.lat), sim_.signal(cs.lon), sim_.signal(cs.height)};
+        base.attitude.yaw = sim_.signal(cs.yaw);
+        base.heading.reset();
+        base.state_values.clear();
+        const auto& x = sim_.state();
+        for (std::size_t i = rigid::count; i < x.size(); ++i)
+            base.state_values.emplace_back(i - rigid::count, x[i]);
+        // The trim resets the simulation; every input it does not solve for keeps its present value.
+        TrimTarget held = target;
+        const auto& signals = sim_.vehicle().signals;
+        for (SignalId id = 0; id < signals.size(); ++id) {
+            if (signals.info(id).access != SignalAccess::input)
+                continue;
+            const auto is = [id](const auto& c) { return c.signal == id; };
+            if (std::none_of(held.controls.begin(), held.controls.end(), is) &&
+                std::none_of(held.settings.begin(), held.settings.end(), is))
+                held.settings.push_back({id, sim_.signal(id)});
+        }
+        const TrimResult r = trim(sim_, base, held, t);
+        if (log_)
+            *log_ << "t = " << t << " s: trim (" << trim_mode_name(target.mode) << "): "
+                  << (r.ok ? "converged" : "failed") << " in " << r.iterations << " iterations, largest residual "
+                  << r.residual << "\n";
+        if (!r.ok) {
+            failure_ = "the trim at t = " + std::to_string(t) + " s failed: " + r.message;
+            return false;
+        }
+        apply_trim(sim_, r, t);
+        return true;
+    }
+
     void advance_motions(double t)
     {
         for (const auto& m : motions_) {
@@ -150,6 +194,9 @@ private:
     std::vector<double> vars_;
     std::vector<EventState> events_;
     std::vector<Motion> motions_;
+
+public:
+    std::string failure_; // set when an action made the run fail (a trim that did not converge)
 };
 
 } // namespace
@@ -184,6 +231,10 @@ RunResult run_scenario(const Scenario& s, Simulation& sim, const std::filesystem
     Runner runner(s, sim, log);
     for (std::uint64_t n = 0;; ++n) {
         const bool go_on = runner.events();
+        if (!runner.failure_.empty()) {
+            result.failure = runner.failure_;
+            break;
+        }
         const bool last = !go_on || n == s.step_count;
         for (std::size_t i = 0; i < s.outputs.size(); ++i) {
             const OutputSpec& o = s.outputs[i];

@@ -3,6 +3,7 @@
 // autorotation from the half-wing model, downwash with the erratum's sign, control increments, ground
 // effect and compressibility. The C172 data is tests/aero/c172_aero.xml (from c172-data.md).
 #include "aero_probe.h"
+#include "components/aero/aero_surface.h"
 
 #include <iostream>
 
@@ -277,4 +278,24 @@ TEST_CASE("the C172 figures (CL_alpha, Cm_alpha, Cl_p, Cn_beta, Cl_beta, Cm_q)",
               << "  CL_alpha " << f.cl_alpha << " /rad\n  Cm_alpha " << f.cm_alpha << " /rad (tail-off alone "
               << f.cm_alpha_tail_off << ")\n  Cm_q " << f.cm_q << "\n  Cl_p " << f.cl_p << "\n  Cn_beta "
               << f.cn_beta << " /rad\n  Cl_beta " << f.cl_beta << " /rad\n";
+}
+
+TEST_CASE("a wing in a pure crosswind neither lifts nor flips its lift as the flow crosses its span", "[aero]")
+{
+    // The cross-flow principle: lift and pitching moment scale with cos^2(beta), so at beta = 90 deg the
+    // alpha = atan2(w, u) jump between 0 and 180 deg, as u changes sign, moves no force.
+    kestrel::Vec3 a, b;
+    for (int side = 0; side < 2; ++side) {
+        kestrel::FlightView f;
+        f.vel_air_bas = kestrel::Vec3(side ? 1e-6 : -1e-6, 8.0, 0.0);
+        f.air.density = 1.225;
+        f.airspeed = f.vel_air_bas.norm();
+        f.dynamic_pressure = 0.5 * 1.225 * f.airspeed * f.airspeed;
+        const kestrel::LocalFlow flow = kestrel::local_flow(f, kestrel::Vec3::Zero());
+        double coef[6] = {0.05, 0.0, 0.3, 0.0, -0.05, 0.0};
+        kestrel::apply_section_flow(flow, coef);
+        (side ? b : a) = kestrel::surface_loads(flow, kestrel::Vec3::Zero(), 10.0, 1.5, coef).for_bas;
+    }
+    CHECK((a - b).norm() < 1e-4); // without the principle the lift flips: about 235 N
+    CHECK(std::abs(a.z()) < 1e-4);
 }

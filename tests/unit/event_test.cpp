@@ -3,6 +3,7 @@
 #include "io/csv_read.h"
 #include "script/event_reader.h"
 #include "script/runner.h"
+#include "reference_data.h"
 #include "temp_files.h"
 
 #include <catch2/catch.hpp>
@@ -173,4 +174,43 @@ TEST_CASE("bad conditions and actions are located load errors", "[events]")
     CHECK_THAT(load_error(R"x(<variable name="a/b"/>)x"), Catch::Contains("may not contain '/'"));
     CHECK_THAT(load_error(R"x(<event when="test/u > 1"><set signal="position/height" value="1 m"/></event>)x"),
                Catch::Contains("cannot be set"));
+}
+
+TEST_CASE("a <trim> action trims from where the aircraft is and the run goes on from the trimmed state", "[events]")
+{
+    TempDir dir("events-trim");
+    const auto path = write_file(dir.path / "script.xml", std::string(R"x(<?xml version="1.0"?>
+<script name="trim in flight">
+  <aircraft file=")x") + (test::source_dir() / "aircraft/c172/c172.xml").string() + R"x("/>
+  <initial>
+    <height unit="ft">3000</height><true_airspeed unit="kt">100</true_airspeed>
+    <attitude unit="deg"><yaw>90</yaw></attitude>
+    <state name="propulsion/engine/shaft-speed" unit="rpm">2300</state>
+  </initial>
+  <run step="0.01 s" end="20 s"/>
+  <event time="0 s"><set signal="controls/throttle" value="0.6"/><set signal="autopilot/wing-leveler" value="1"/></event>
+  <event time="5 s">
+    <trim mode="level" airspeed="100 kt">
+      <control signal="controls/elevator" min="-1" max="1"/><control signal="controls/throttle" min="0" max="1"/>
+    </trim>
+  </event>
+  <output file="out.csv" rate="10 Hz">
+    <column signal="time" header="t"/><column signal="velocity/climb-rate" unit="ft/min" header="vs"/>
+    <column signal="velocity/true-airspeed" unit="kt" header="tas"/><column signal="autopilot/wing-leveler" header="wl"/>
+  </output>
+</script>
+)x");
+    const Scenario s = load_scenario(path);
+    std::ostringstream log;
+    const RunResult r = run_scenario(s, dir.path / "out", &log);
+    REQUIRE(r.ok);
+    const CsvTable table = read_csv(dir.path / "out" / "out.csv");
+    Flown f{table, log.str(), r};
+    CHECK(f.log.find("t = 5 s: trim (level): converged") != std::string::npos);
+    // Untrimmed before, trimmed after: level at 100 kt, with the wing leveler still engaged.
+    CHECK(std::abs(f.at("vs", 4.0)) > 50.0);
+    CHECK(std::abs(f.at("vs", 5.0)) < 1.0);
+    CHECK(f.at("tas", 5.0) == Approx(100.0).margin(0.01));
+    CHECK(f.at("wl", 10.0) == 1.0);
+    CHECK(std::abs(f.at("vs", 20.0)) < 30.0);
 }

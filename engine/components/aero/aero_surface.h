@@ -74,6 +74,16 @@ private:
 // M_O = q·S·ĉ·[C_l, C_m, C_n] + r_ac × F_b (moments about the body reference point O).
 ForceMoment surface_loads(const LocalFlow& flow, const Vec3& r_ac_bas, double area, double length, const double coef[6]);
 
+// A wing section lifts with the flow in its own plane (x-z): the cross-flow (independence) principle
+// scales lift and pitching moment by cos²β = (u² + w²)/V². At β = 0 nothing changes; in a pure crosswind,
+// where α = atan2(w, u) has no meaning, the wing neither lifts nor flips its lift as u changes sign.
+inline void apply_section_flow(const LocalFlow& flow, double coef[6])
+{
+    const double c2 = flow.angles.cos_beta * flow.angles.cos_beta;
+    coef[c_lift] *= c2;
+    coef[c_pitch] *= c2;
+}
+
 // Rejects <damping> terms whose reference length is missing (length ≤ 0), at the coefficient.
 void require_damping_lengths(const XmlNode& node, const CoefficientSet& set, double span, double chord,
                              const char* span_name, const char* chord_name);

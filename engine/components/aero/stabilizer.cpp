@@ -91,6 +91,8 @@ public:
         coef[c_lift] *= ge_lift;
         coef[c_drag] *= ge_drag * compressibility_.drag_factor(flow.mach);
 
+        if (horizontal_)
+            apply_section_flow(flow, coef);
         // With no moment coefficients, eq. 2.60 reduces to eq. 2.62.
         out = surface_loads(flow, r_ac_, area_, 0.0, coef);
         loads_.write(io.signals, out);

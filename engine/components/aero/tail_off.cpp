@@ -100,6 +100,7 @@ public:
             coef[c_lift] *= ge_lift;
             coef[c_drag] *= ge_drag * compressibility_.drag_factor(flow.mach);
 
+            apply_section_flow(flow, coef);
             const ForceMoment half = surface_loads(flow, r_ac_[s], 0.5 * area_, mac_, coef);
             out.for_bas += half.for_bas;
             out.mom_bas += half.mom_bas;
