@@ -13,28 +13,14 @@ bool is_signal_name(std::string_view name) { return name.find('/') != std::strin
 ValueRef read_target(const XmlNode& a, const Vehicle& vehicle, const std::vector<VariableSpec>& variables)
 {
     const std::string name = a.required_attribute("signal");
-    ValueRef r;
-    if (is_signal_name(name)) {
-        const auto id = vehicle.signals.find(name);
-        if (!id)
-            a.fail(unknown_signal_message(vehicle.signals, name));
-        const SignalInfo& info = vehicle.signals.info(*id);
-        if (info.access != SignalAccess::input)
-            a.fail("signal '" + name + "' is computed by the engine and cannot be set; inputs are declared in the"
-                                       " aircraft's <inputs>");
-        r.kind = ValueRef::Kind::signal;
-        r.index = *id;
-        r.dim = info.dim;
-        return r;
-    }
-    for (std::size_t i = 0; i < variables.size(); ++i)
-        if (variables[i].name == name) {
-            r.kind = ValueRef::Kind::variable;
-            r.index = static_cast<std::uint32_t>(i);
-            r.dim = variables[i].dim;
-            return r;
-        }
-    a.fail("'" + name + "' is neither a signal (names have a '/') nor a script <variable>");
+    std::string why;
+    const auto r = make_resolver(vehicle, variables)(name, why);
+    if (!r)
+        a.fail(is_signal_name(name) ? why : "'" + name + "' is neither a signal (names have a '/') nor a script <variable>");
+    if (r->kind == ValueRef::Kind::signal && vehicle.signals.info(r->index).access != SignalAccess::input)
+        a.fail("signal '" + name + "' is computed by the engine and cannot be set; inputs are declared in the"
+                                   " aircraft's <inputs>");
+    return *r;
 }
 
 EventAction read_action(const XmlNode& a, const Vehicle& vehicle, const std::vector<VariableSpec>& variables)

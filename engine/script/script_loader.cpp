@@ -39,20 +39,8 @@ std::uint64_t whole_steps(const XmlNode& where, const char* what, double duratio
 void read_state_values(const XmlNode& node, const Vehicle& vehicle, InitialConditions& ic)
 {
     for (const auto& st : node.children("state")) {
-        const std::string name = st.required_attribute("name");
-        const auto& states = vehicle.component_state_info;
-        std::size_t index = states.size();
-        for (std::size_t i = 0; i < states.size(); ++i)
-            if (states[i].name == name)
-                index = i;
-        if (index == states.size()) {
-            std::string known;
-            for (const auto& s : states)
-                known += (known.empty() ? "" : ", ") + s.name;
-            st.fail("the aircraft has no state '" + name + "'" +
-                    (known.empty() ? std::string("; it has no component states") : "; its states: " + known));
-        }
-        ic.state_values.emplace_back(index, st.quantity(states[index].dim));
+        const std::size_t index = component_state_index(vehicle, st, st.required_attribute("name"));
+        ic.state_values.emplace_back(index, st.quantity(vehicle.component_state_info[index].dim));
     }
 }
 

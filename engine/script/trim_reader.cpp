@@ -110,20 +110,8 @@ TrimTarget read_trim(const XmlNode& node, const Vehicle& vehicle)
         ts.value = s.attribute_quantity("value", info.dim);
         t.settings.push_back(ts);
     }
-    const auto& states = vehicle.component_state_info;
     for (const auto& h : node.children("hold")) {
-        const std::string name = h.required_attribute("state");
-        std::size_t index = states.size();
-        for (std::size_t i = 0; i < states.size(); ++i)
-            if (states[i].name == name)
-                index = i;
-        if (index == states.size()) {
-            std::string known;
-            for (const auto& s : states)
-                known += (known.empty() ? "" : ", ") + s.name;
-            h.fail("the aircraft has no state '" + name + "'" +
-                   (known.empty() ? std::string("; it has no component states") : "; its states: " + known));
-        }
+        const std::size_t index = component_state_index(vehicle, h, h.required_attribute("state"));
         t.held_states.push_back(index);
     }
     return t;

@@ -27,6 +27,19 @@ void read_inputs(const XmlNode& node, SignalCatalog& signals)
 
 } // namespace
 
+std::size_t component_state_index(const Vehicle& vehicle, const XmlNode& where, const std::string& name)
+{
+    const auto& states = vehicle.component_state_info;
+    for (std::size_t i = 0; i < states.size(); ++i)
+        if (states[i].name == name)
+            return i;
+    std::string known;
+    for (const auto& s : states)
+        known += (known.empty() ? "" : ", ") + s.name;
+    where.fail("the aircraft has no state '" + name + "'" +
+               (known.empty() ? std::string("; it has no component states") : "; its states: " + known));
+}
+
 std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, const Registry& registry)
 {
     XmlDocument doc(path);

@@ -31,6 +31,10 @@ public:
     bool derived_in_stage = false;  // some component reads a derived signal: compute them every evaluation
 };
 
+// The index among the vehicle's component states of the state called `name`; fails at `where`, listing
+// the states, when there is none.
+std::size_t component_state_index(const Vehicle& vehicle, const XmlNode& where, const std::string& name);
+
 // Loads an aircraft file. Throws LoadError naming file, line and element for any bad input.
 std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, const Registry& registry);
 

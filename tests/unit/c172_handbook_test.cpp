@@ -47,6 +47,24 @@ struct C172 {
         return trim(sim, ic, t);
     }
 
+    // Straight and level at 100 KTAS, 3000 ft, heading 090, all four controls trimmed.
+    TrimResult trim_level_100kt(Simulation& sim) const
+    {
+        InitialConditions ic;
+        ic.position = {37.6 * deg, -122.4 * deg, 3000 * ft};
+        ic.velocity_kind = InitialConditions::VelocityKind::airspeed;
+        ic.true_airspeed = 100 * kt;
+        ic.attitude.yaw = 90 * deg;
+        ic.state_values.emplace_back(0, 2300 * 2 * std::numbers::pi / 60);
+        TrimTarget t;
+        t.airspeed = 100 * kt;
+        t.height = 3000 * ft;
+        t.heading = 90 * deg;
+        for (const char* n : {"controls/elevator", "controls/throttle", "controls/aileron", "controls/rudder"})
+            t.controls.push_back({id(n), std::string(n) == "controls/throttle" ? 0.0 : -1.0, 1.0, std::nullopt});
+        return trim(sim, ic, t);
+    }
+
     // The lowest calibrated airspeed of a steady idle-power glide on the front side of the lift curve
     // (wing angle of attack below the stall's): the stall speed as CL_max defines it.
     double stall_speed(double flaps) const
@@ -175,20 +193,7 @@ TEST_CASE("a trimmed C172S with no input holds its height within 5 ft and headin
 {
     C172 c;
     Simulation sim(c.vehicle, c.env, 0.01);
-    InitialConditions ic;
-    ic.position = {37.6 * deg, -122.4 * deg, 3000 * ft};
-    ic.velocity_kind = InitialConditions::VelocityKind::airspeed;
-    ic.true_airspeed = 100 * kt;
-    ic.attitude.yaw = 90 * deg;
-    ic.state_values.emplace_back(0, 2300 * 2 * std::numbers::pi / 60);
-    TrimTarget t;
-    t.airspeed = 100 * kt;
-    t.height = 3000 * ft;
-    t.heading = 90 * deg;
-    for (const char* n : {"controls/elevator", "controls/throttle", "controls/aileron", "controls/rudder"})
-        t.controls.push_back({c.id(n), std::string(n) == "controls/throttle" ? 0.0 : -1.0, 1.0, std::nullopt});
-    const auto r = trim(sim, ic, t);
-    REQUIRE(r.ok);
+    REQUIRE(c.trim_level_100kt(sim).ok);
     double worst_h = 0.0, worst_psi = 0.0;
     for (int i = 0; i < 6000; ++i) {
         REQUIRE(sim.step());
@@ -204,20 +209,7 @@ TEST_CASE("the C172S altitude hold recovers a 100 ft step within 30 s, overshoot
 {
     C172 c;
     Simulation sim(c.vehicle, c.env, 0.01);
-    InitialConditions ic;
-    ic.position = {37.6 * deg, -122.4 * deg, 3000 * ft};
-    ic.velocity_kind = InitialConditions::VelocityKind::airspeed;
-    ic.true_airspeed = 100 * kt;
-    ic.attitude.yaw = 90 * deg;
-    ic.state_values.emplace_back(0, 2300 * 2 * std::numbers::pi / 60);
-    TrimTarget t;
-    t.airspeed = 100 * kt;
-    t.height = 3000 * ft;
-    t.heading = 90 * deg;
-    for (const char* n : {"controls/elevator", "controls/throttle", "controls/aileron", "controls/rudder"})
-        t.controls.push_back({c.id(n), std::string(n) == "controls/throttle" ? 0.0 : -1.0, 1.0, std::nullopt});
-    const auto r = trim(sim, ic, t);
-    REQUIRE(r.ok);
+    REQUIRE(c.trim_level_100kt(sim).ok);
     sim.set_input(c.id("autopilot/altitude"), 3100 * ft);
     sim.set_input(c.id("autopilot/altitude-hold"), 1.0);
     sim.set_input(c.id("autopilot/heading"), 90 * deg);
