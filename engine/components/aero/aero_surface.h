@@ -74,6 +74,17 @@ private:
 // M_O = q·S·ĉ·[C_l, C_m, C_n] + r_ac × F_b (moments about the body reference point O).
 ForceMoment surface_loads(const LocalFlow& flow, const Vec3& r_ac_bas, double area, double length, const double coef[6]);
 
+// The inputs of a surface's coefficients at its local flow (rates left for the caller).
+inline CoefficientInputs coefficient_inputs(const LocalFlow& flow, const FlightView& flight)
+{
+    CoefficientInputs in;
+    in.signals = flight.signals;
+    in.alpha = flow.alpha;
+    in.beta = flow.beta;
+    in.mach = flow.mach;
+    return in;
+}
+
 // A wing section lifts with the flow in its own plane (x-z): the cross-flow (independence) principle
 // scales lift and pitching moment by cos²β = (u² + w²)/V². At β = 0 nothing changes; in a pure crosswind,
 // where α = atan2(w, u) has no meaning, the wing neither lifts nor flips its lift as u changes sign.

@@ -43,11 +43,7 @@ public:
     void evaluate(const FlightView& flight, const ComponentIo& io, ForceMoment& out) const override
     {
         const LocalFlow flow = local_flow(flight, r_ac_);
-        CoefficientInputs in;
-        in.signals = flight.signals;
-        in.alpha = flow.alpha;
-        in.beta = flow.beta;
-        in.mach = flow.mach;
+        CoefficientInputs in = coefficient_inputs(flow, flight);
         const double rate_scale = length_ / (2.0 * std::max(flow.angles.airspeed, min_airspeed_));
         for (int i = 0; i < 3; ++i)
             in.rate_hat[i] = flight.omg_rel_bas[i] * rate_scale;

@@ -69,11 +69,7 @@ public:
     void evaluate(const FlightView& flight, const ComponentIo& io, ForceMoment& out) const override
     {
         const LocalFlow flow = local_flow(flight, r_ac_);
-        CoefficientInputs in;
-        in.signals = flight.signals;
-        in.alpha = flow.alpha;
-        in.beta = flow.beta;
-        in.mach = flow.mach;
+        CoefficientInputs in = coefficient_inputs(flow, flight);
         double downwash = 0.0;
         if (horizontal_) {
             // Eq. 2.61 (erratum): ε grows with the wing's angle of attack, taken at the body reference point.

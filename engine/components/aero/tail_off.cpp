@@ -84,11 +84,7 @@ public:
         out = ForceMoment{};
         for (int s = 0; s < 2; ++s) {
             const LocalFlow flow = local_flow(flight, r_ac_[s]);
-            CoefficientInputs in;
-            in.signals = flight.signals;
-            in.alpha = flow.alpha;
-            in.beta = flow.beta;
-            in.mach = flow.mach;
+            CoefficientInputs in = coefficient_inputs(flow, flight);
             const double two_v = 2.0 * std::max(flow.angles.airspeed, min_airspeed_);
             in.rate_hat[0] = flight.omg_rel_bas.x() * span_ / two_v;
             in.rate_hat[1] = flight.omg_rel_bas.y() * mac_ / two_v;
