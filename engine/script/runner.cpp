@@ -219,6 +219,9 @@ RunResult run_scenario(const Scenario& s, Simulation& sim, const std::filesystem
         apply_trim(sim, t, s.start_time);
     }
 
+    if (s.random_seed != 0)
+        sim.set_input(sim.vehicle().core.random_seed, static_cast<double>(s.random_seed));
+
     std::vector<std::unique_ptr<CsvWriter>> writers;
     for (const auto& o : s.outputs) {
         std::vector<std::string> header;

@@ -63,6 +63,7 @@ struct Scenario {
     Environment environment;
     InitialConditions initial;
     std::optional<TrimTarget> trim; // <trim>: the run starts from the trimmed state
+    std::uint64_t random_seed = 0;  // <random seed>: mixed into every noise source
     double start_time = 0.0;
     double step = 0.01;
     std::uint64_t step_count = 0; // steps from start to end

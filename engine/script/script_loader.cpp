@@ -5,6 +5,7 @@
 #include "script/world_reader.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -195,6 +196,12 @@ Scenario load_scenario(const std::filesystem::path& path, const Registry& regist
     read_state_values(initial, *s.vehicle, s.initial);
     if (auto t = root.child("trim"))
         s.trim = read_trim(*t, *s.vehicle);
+    if (auto r = root.child("random")) {
+        const std::string text = r->required_attribute("seed");
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), s.random_seed);
+        if (ec != std::errc() || end != text.data() + text.size() || s.random_seed >= (1ull << 53))
+            r->fail("attribute 'seed' = '" + text + "' must be a whole number from 0 to 2^53");
+    }
     if (auto ground = root.child("ground")) {
         if (ground->attribute("elevation"))
             s.environment.ground.elevation = ground->attribute_quantity("elevation", dim::length);

@@ -40,6 +40,9 @@ CoreSignals declare_core_signals(SignalCatalog& c)
                                "total aerodynamic moment about the centre of mass, body axes");
     }
     s.mass = add("mass/total", dim::mass, "total mass");
+    s.random_seed = c.add({"random/seed", dim::none, SignalAccess::input, 0.0,
+                           "the run's random seed (a whole number; <random seed> in a script): every noise source "
+                           "mixes it with its own seed"});
     for (int i = 0; i < 3; ++i)
         s.cg[i] = add((std::string("mass/cg-") + axes[i]).c_str(), dim::length,
                       "centre of mass from the body reference point, body axes");

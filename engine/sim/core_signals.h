@@ -19,6 +19,7 @@ struct CoreSignals {
     SignalId gravity;                   // magnitude of gravitation at the centre of mass
     SignalId aero_force[3], aero_moment[3]; // aerodynamic totals, body axes, moment about the centre of mass
     SignalId mass;
+    SignalId random_seed;               // input: the run's seed, mixed into every noise source's own
     SignalId cg[3];                     // centre of mass from the body reference point, body axes
     // Derived on demand, before outputs and events read them.
     SignalId lat, lon;

@@ -214,3 +214,34 @@ TEST_CASE("a <trim> action trims from where the aircraft is and the run goes on 
     CHECK(f.at("wl", 10.0) == 1.0);
     CHECK(std::abs(f.at("vs", 20.0)) < 30.0);
 }
+
+TEST_CASE("the script's random seed sets every noise source: the same seed repeats a run bit for bit", "[events]")
+{
+    TempDir dir("events-seed");
+    write_file(dir.path / "aircraft.xml", R"x(<?xml version="1.0"?>
+<aircraft name="noisy">
+  <mass><total unit="kg">10</total><inertia unit="kg*m2"><ixx>1</ixx><iyy>1</iyy><izz>1</izz></inertia></mass>
+  <inputs><signal name="test/u" unit=""/></inputs>
+  <components><sensor name="probe"><input>test/u</input><noise seed="3">0.1</noise></sensor></components>
+</aircraft>
+)x");
+    auto run = [&](const char* seed) {
+        const auto path = write_file(dir.path / "script.xml", std::string(R"x(<?xml version="1.0"?>
+<script name="seeded">
+  <aircraft file="aircraft.xml"/>
+  <planet model="sphere" gravity="central" rotating="false"><gravitational_parameter unit="m3/s2">0</gravitational_parameter></planet>
+  <initial><height unit="m">1000</height></initial>
+  <random seed=")x") + seed + R"x("/>
+  <run step="0.01 s" end="1 s"/>
+  <output file="out.csv"><column signal="time" header="t"/><column signal="fcs/probe" header="y"/></output>
+</script>
+)x");
+        const RunResult r = run_scenario(load_scenario(path), dir.path / "out", nullptr);
+        REQUIRE(r.ok);
+        return read_csv(dir.path / "out" / "out.csv").columns[1];
+    };
+    const auto a = run("42"), b = run("42"), c = run("43");
+    CHECK(a == b);
+    CHECK(a != c);
+    CHECK(a.back() != 0.0);
+}

@@ -37,6 +37,7 @@ public:
                     n->fail("attribute 'seed' = '" + *s + "' must be a whole number from 0 to 18446744073709551615");
             }
         }
+        run_seed_ = r.ctx().read_signal(r.node(), "random/seed");
         start_ = r.start(Start::input);
         r.ctx().add_discrete_states({r.state_name("lag-state"), r.state_name("noise-counter"),
                                      r.state_name("noise-sample"), r.state_name("settled")});
@@ -46,7 +47,7 @@ public:
     {
         z[0] = 0.0;
         z[1] = 0.0;
-        z[2] = noise(0);
+        z[2] = noise(0, 0);
         z[3] = start_ == Start::zero ? 1.0 : 0.0;
     }
 
@@ -66,14 +67,22 @@ public:
         z_next[0] = tau_ > 0.0 ? LagFactors(dt, tau_).step(z[3] != 0.0 ? z[0] : u, u) : 0.0;
         const double k = z[1] + 1.0;
         z_next[1] = k;
-        z_next[2] = noise(static_cast<std::uint64_t>(k));
+        z_next[2] = noise(static_cast<std::uint64_t>(k), static_cast<std::uint64_t>(std::llround(signals[run_seed_])));
         z_next[3] = 1.0;
     }
 
 private:
-    double noise(std::uint64_t k) const { return sigma_ > 0.0 ? sigma_ * gaussian_sample(seed_, k) : 0.0; }
+    // The stream is the component's seed, mixed with the run's seed when a script sets one (from the
+    // first step on; the sample at the start is the component's alone).
+    double noise(std::uint64_t k, std::uint64_t run) const
+    {
+        if (!(sigma_ > 0.0))
+            return 0.0;
+        return sigma_ * gaussian_sample(run == 0 ? seed_ : splitmix64(seed_, run), k);
+    }
 
     SignalId in_;
+    SignalId run_seed_ = 0;
     double tau_ = 0.0, bias_ = 0.0, step_ = 0.0, sigma_ = 0.0;
     std::uint64_t seed_ = 0;
     Start start_ = Start::input;
