@@ -1,0 +1,50 @@
+// libFuzzer target for the aircraft and script loaders: any input must load or fail with a LoadError,
+// never crash, hang or trip a sanitizer. The first byte picks the loader; the rest is the file.
+#include "script/scenario.h"
+#include "sim/vehicle.h"
+#include "xml/error.h"
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
+{
+    if (size < 1)
+        return 0;
+    // Scripts name aircraft relative to themselves: write next to the bundled aircraft folder layout.
+    static const std::filesystem::path dir = [] {
+        auto d = std::filesystem::temp_directory_path() / ("kestrel-fuzz-" + std::to_string(::getpid()));
+        std::filesystem::create_directories(d / "scripts" / "nasa");
+        std::filesystem::create_directories(d / "aircraft");
+        std::filesystem::copy(std::filesystem::path(KESTREL_SOURCE_DIR) / "aircraft", d / "aircraft",
+                              std::filesystem::copy_options::recursive |
+                                  std::filesystem::copy_options::overwrite_existing);
+        std::atexit([] {
+            std::error_code ec;
+            std::filesystem::remove_all(std::filesystem::temp_directory_path() /
+                                            ("kestrel-fuzz-" + std::to_string(::getpid())),
+                                        ec);
+        });
+        return d;
+    }();
+    const bool script = data[0] & 1;
+    const auto path = dir / (script ? "scripts/nasa/input.xml" : "aircraft/input.xml");
+    {
+        std::ofstream out(path, std::ios::binary | std::ios::trunc);
+        out.write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
+    }
+    try {
+        if (script)
+            (void)kestrel::load_scenario(path);
+        else
+            (void)kestrel::load_vehicle(path);
+    } catch (const kestrel::LoadError&) {
+        // Expected for bad input.
+    }
+    return 0;
+}
