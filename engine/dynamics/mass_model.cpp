@@ -15,6 +15,7 @@ MassModel::MassModel(const MassSum& sum)
       inertia_o(sum.inertia_o)
 {
     const Mat3 s_cross = skew(first_moment_bas);
+    Mat6 matrix; // eq. 2.24
     matrix.topLeftCorner<3, 3>() = mass * Mat3::Identity();
     matrix.topRightCorner<3, 3>() = -s_cross;  // Ω̇ × S
     matrix.bottomLeftCorner<3, 3>() = s_cross; // S × V̇

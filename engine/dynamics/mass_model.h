@@ -20,7 +20,6 @@ struct MassModel {
     Vec3 first_moment_bas = Vec3::Zero(); // S = m·r_CM (eq. 2.10)
     Vec3 cm_bas = Vec3::Zero();
     Mat3 inertia_o = Mat3::Zero();        // about O, by Steiner's theorem
-    Mat6 matrix = Mat6::Zero();           // eq. 2.24
     Mat6 inverse = Mat6::Zero();          // M⁻¹, from the Cholesky factor (M is symmetric positive definite)
 
     explicit MassModel(const MassSum& sum);

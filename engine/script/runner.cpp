@@ -194,9 +194,10 @@ private:
     std::vector<double> vars_;
     std::vector<EventState> events_;
     std::vector<Motion> motions_;
+    std::string failure_; // set when an action made the run fail (a trim that did not converge)
 
 public:
-    std::string failure_; // set when an action made the run fail (a trim that did not converge)
+    const std::string& failure() const { return failure_; }
 };
 
 } // namespace
@@ -234,8 +235,8 @@ RunResult run_scenario(const Scenario& s, Simulation& sim, const std::filesystem
     Runner runner(s, sim, log);
     for (std::uint64_t n = 0;; ++n) {
         const bool go_on = runner.events();
-        if (!runner.failure_.empty()) {
-            result.failure = runner.failure_;
+        if (!runner.failure().empty()) {
+            result.failure = runner.failure();
             break;
         }
         const bool last = !go_on || n == s.step_count;
