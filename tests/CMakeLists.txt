@@ -49,3 +49,7 @@ set_tests_properties("the README's embedding example compiles and flies the sphe
                      PASS_REGULAR_EXPRESSION "t = 10.00 s  height [0-9.]+ m")
 add_test(NAME "the README shows the embedding example exactly as compiled"
          COMMAND bash -c "awk '/^<!-- embed.cpp -->/{f=1;next} f&&/^```cpp/{next} f&&/^```/{exit} f' \"${CMAKE_SOURCE_DIR}/README.md\" | diff - \"${CMAKE_CURRENT_SOURCE_DIR}/examples/embed.cpp\"")
+
+# Save and resume through the command line: the resumed output is the uninterrupted one, byte for byte.
+add_test(NAME "kestrel run --save-at then --resume writes the uninterrupted C172 takeoff output byte for byte"
+         COMMAND bash -c "d=$(mktemp -d) && \"$<TARGET_FILE:kestrel>\" run \"${CMAKE_SOURCE_DIR}/scripts/c172/takeoff.xml\" --out \"$d/a\" --save-at 17.5 \"$d/save.kcp\" && \"$<TARGET_FILE:kestrel>\" run --resume \"$d/save.kcp\" --out \"$d/b\" && cmp \"$d/a/c172_takeoff.csv\" \"$d/b/c172_takeoff.csv\"; rc=$?; rm -rf \"$d\"; exit $rc")

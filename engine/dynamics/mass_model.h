@@ -5,7 +5,7 @@
 #include "components/component.h"
 #include "components/mass/mass_properties.h"
 
-#include <Eigen/Cholesky>
+#include <Eigen/LU>
 
 namespace kestrel {
 
@@ -20,7 +20,7 @@ struct MassModel {
     Vec3 first_moment_bas = Vec3::Zero(); // S = m·r_CM (eq. 2.10)
     Vec3 cm_bas = Vec3::Zero();
     Mat3 inertia_o = Mat3::Zero();        // about O, by Steiner's theorem
-    Mat6 inverse = Mat6::Zero();          // M⁻¹, from the Cholesky factor (M is symmetric positive definite)
+    Mat6 inverse = Mat6::Zero();          // M⁻¹, by blocks through the inertia about the centre of mass
 
     explicit MassModel(const MassSum& sum);
     MassModel() = default;

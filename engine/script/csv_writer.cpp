@@ -19,6 +19,44 @@ std::filesystem::path CsvWriter::partial_path(const std::filesystem::path& final
 
 void CsvWriter::open(const std::filesystem::path& final_path, const std::vector<std::string>& header)
 {
+    create(final_path);
+    for (std::size_t i = 0; i < header.size(); ++i) {
+        if (end_ - pos_ < static_cast<std::ptrdiff_t>(header[i].size() + 2))
+            flush();
+        if (i)
+            *pos_++ = ',';
+        std::memcpy(pos_, header[i].data(), header[i].size());
+        pos_ += header[i].size();
+    }
+    *pos_++ = '\n';
+}
+
+void CsvWriter::open_with(const std::filesystem::path& final_path, const std::string& text, std::size_t rows)
+{
+    create(final_path);
+    if (!text.empty() && std::fwrite(text.data(), 1, text.size(), file_) != text.size())
+        throw std::runtime_error(partial_.string() + ": error: write failed: " + std::strerror(errno));
+    rows_ = rows;
+}
+
+std::string CsvWriter::text()
+{
+    flush();
+    if (std::fflush(file_) != 0)
+        throw std::runtime_error(partial_.string() + ": error: write failed: " + std::strerror(errno));
+    std::FILE* in = std::fopen(partial_.string().c_str(), "rb");
+    if (!in)
+        throw std::runtime_error(partial_.string() + ": error: cannot read back: " + std::strerror(errno));
+    std::string out;
+    char chunk[1 << 14];
+    for (std::size_t n; (n = std::fread(chunk, 1, sizeof chunk, in)) > 0;)
+        out.append(chunk, n);
+    std::fclose(in);
+    return out;
+}
+
+void CsvWriter::create(const std::filesystem::path& final_path)
+{
     final_ = final_path;
     partial_ = partial_path(final_path);
     std::error_code ec;
@@ -34,15 +72,8 @@ void CsvWriter::open(const std::filesystem::path& final_path, const std::vector<
     buffer_.assign(1 << 16, '\0');
     pos_ = buffer_.data();
     end_ = buffer_.data() + buffer_.size();
-    for (std::size_t i = 0; i < header.size(); ++i) {
-        if (end_ - pos_ < static_cast<std::ptrdiff_t>(header[i].size() + 2))
-            flush();
-        if (i)
-            *pos_++ = ',';
-        std::memcpy(pos_, header[i].data(), header[i].size());
-        pos_ += header[i].size();
-    }
-    *pos_++ = '\n';
+    rows_ = 0;
+    first_in_row_ = true;
 }
 
 char* CsvWriter::write_number(char* first, char* last, double v)

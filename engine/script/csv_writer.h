@@ -19,6 +19,10 @@ public:
 
     // Opens `final_path` (as its .partial.csv) and writes the header; throws std::runtime_error.
     void open(const std::filesystem::path& final_path, const std::vector<std::string>& header);
+    // Opens `final_path` (as its .partial.csv) holding `text` already: a run resumed from a checkpoint.
+    void open_with(const std::filesystem::path& final_path, const std::string& text, std::size_t rows);
+    // Everything written so far, header included (flushed to the file first).
+    std::string text();
 
     void value(double v)
     {
@@ -51,6 +55,7 @@ private:
     static char* write_number(char* first, char* last, double v);
     void flush();
     void close();
+    void create(const std::filesystem::path& final_path);
 
     std::FILE* file_ = nullptr;
     std::filesystem::path final_, partial_;

@@ -1,5 +1,6 @@
 #include "script/runner.h"
 
+#include "script/checkpoint.h"
 #include "script/csv_writer.h"
 
 #include <algorithm>
@@ -12,33 +13,34 @@
 namespace kestrel {
 namespace {
 
-// A ramp or an exponential approach in progress on one target.
-struct Motion {
-    ValueRef target;
-    bool ramp = true;
-    double from = 0.0, to = 0.0, start = 0.0, duration = 0.0; // duration: the time constant of an approach
-};
-
-struct EventState {
-    bool fired = false;     // a once-only event that has fired
-    bool was_true = false;  // the condition at the previous step (repeating events fire on its rise)
-    double pending = std::numeric_limits<double>::quiet_NaN(); // time its delayed actions are due
-};
-
 // Half a step: an event is due at the first step whose time has reached it.
 bool due(double event_time, double now, double step) { return event_time <= now + 0.5 * step; }
 
 class Runner {
 public:
-    Runner(const Scenario& s, Simulation& sim, std::ostream* log) : s_(s), sim_(sim), log_(log)
+    Runner(const Scenario& s, Simulation& sim, std::ostream* log, const RunProgress* resume) : s_(s), sim_(sim), log_(log)
     {
-        for (const auto& v : s.variables)
-            vars_.push_back(v.initial);
-        events_.resize(s.events.size());
         std::size_t capacity = 0;
         for (const auto& e : s.events)
             capacity += e.actions.size();
-        motions_.reserve(capacity);
+        if (resume) {
+            vars_ = resume->variables;
+            events_ = resume->events;
+            motions_ = resume->motions;
+        } else {
+            for (const auto& v : s.variables)
+                vars_.push_back(v.initial);
+            events_.resize(s.events.size());
+        }
+        motions_.reserve(std::max(capacity, motions_.size()));
+    }
+
+    // The runner's part of a checkpoint (the caller adds the iteration and the outputs).
+    void progress(RunProgress& p) const
+    {
+        p.variables = vars_;
+        p.events = events_;
+        p.motions = motions_;
     }
 
     double value(const ValueRef& r)
@@ -202,10 +204,11 @@ public:
 
 } // namespace
 
-RunResult run_scenario(const Scenario& s, Simulation& sim, const std::filesystem::path& out_dir, std::ostream* log)
+namespace {
+
+// The start of a fresh run: reset, the script's trim, the seed. False (with the reason) if the trim fails.
+bool start(const Scenario& s, Simulation& sim, std::ostream* log, RunResult& result)
 {
-    RunResult result;
-    const auto wall_start = std::chrono::steady_clock::now();
     sim.reset(s.initial, s.start_time);
     if (s.trim) {
         const TrimResult t = trim(sim, s.initial, *s.trim, s.start_time);
@@ -215,25 +218,73 @@ RunResult run_scenario(const Scenario& s, Simulation& sim, const std::filesystem
                  << t.residual << (t.ok ? "" : "; " + t.message) << "\n";
         if (!t.ok) {
             result.failure = "the trim failed: " + t.message;
-            return result;
+            return false;
         }
         apply_trim(sim, t, s.start_time);
     }
-
     if (s.random_seed != 0)
         sim.set_input(sim.vehicle().core.random_seed, static_cast<double>(s.random_seed));
+    return true;
+}
+
+void save(const Scenario& s, Simulation& sim, const Runner& runner, std::uint64_t iteration,
+          std::vector<std::unique_ptr<CsvWriter>>& writers, const std::filesystem::path& file, std::ostream* log)
+{
+    Checkpoint c;
+    c.script = s.file;
+    c.time = sim.time();
+    c.fingerprint = scenario_fingerprint(s);
+    c.sim = sim.snapshot();
+    c.run.iteration = iteration;
+    runner.progress(c.run);
+    for (auto& w : writers) {
+        c.run.outputs.push_back(w->text());
+        c.run.output_rows.push_back(w->rows());
+    }
+    write_checkpoint(file, c);
+    if (log)
+        *log << "t = " << c.time << " s: checkpoint written to " << file.string() << "\n";
+}
+
+} // namespace
+
+RunResult run_scenario(const Scenario& s, Simulation& sim, const std::filesystem::path& out_dir, std::ostream* log,
+                       const RunOptions& options)
+{
+    RunResult result;
+    const auto wall_start = std::chrono::steady_clock::now();
+    const Checkpoint* resume = options.resume;
+    if (resume) {
+        sim.restore(resume->sim);
+        if (log)
+            *log << "t = " << sim.time() << " s: resumed from the checkpoint\n";
+    } else if (!start(s, sim, log, result)) {
+        return result;
+    }
 
     std::vector<std::unique_ptr<CsvWriter>> writers;
-    for (const auto& o : s.outputs) {
+    for (std::size_t i = 0; i < s.outputs.size(); ++i) {
+        const OutputSpec& o = s.outputs[i];
+        writers.push_back(std::make_unique<CsvWriter>());
+        if (resume) {
+            writers.back()->open_with(out_dir / o.file, resume->run.outputs[i], resume->run.output_rows[i]);
+            continue;
+        }
         std::vector<std::string> header;
         for (const auto& c : o.columns)
             header.push_back(c.header);
-        writers.push_back(std::make_unique<CsvWriter>());
         writers.back()->open(out_dir / o.file, header);
     }
 
-    Runner runner(s, sim, log);
-    for (std::uint64_t n = 0;; ++n) {
+    Runner runner(s, sim, log, resume ? &resume->run : nullptr);
+    bool saved = !options.save_at;
+    for (std::uint64_t n = resume ? resume->run.iteration : 0;; ++n) {
+        // A checkpoint is taken before anything happens at its step, so a resume repeats nothing.
+        if (!saved && due(*options.save_at, sim.time(), s.step)) {
+            save(s, sim, runner, n, writers, options.save_file, log);
+            result.checkpoint = options.save_file;
+            saved = true;
+        }
         const bool go_on = runner.events();
         if (!runner.failure().empty()) {
             result.failure = runner.failure();
@@ -256,6 +307,9 @@ RunResult run_scenario(const Scenario& s, Simulation& sim, const std::filesystem
             break;
         }
     }
+    if (!saved && result.failure.empty())
+        result.failure = "the run ended at t = " + std::to_string(sim.time()) + " s, before the checkpoint time " +
+                         std::to_string(*options.save_at) + " s: no checkpoint was written";
 
     result.ok = result.failure.empty();
     result.steps = sim.steps();
@@ -272,10 +326,11 @@ RunResult run_scenario(const Scenario& s, Simulation& sim, const std::filesystem
     return result;
 }
 
-RunResult run_scenario(const Scenario& scenario, const std::filesystem::path& out_dir, std::ostream* log)
+RunResult run_scenario(const Scenario& scenario, const std::filesystem::path& out_dir, std::ostream* log,
+                       const RunOptions& options)
 {
     Simulation sim(scenario.vehicle, scenario.environment, scenario.step);
-    return run_scenario(scenario, sim, out_dir, log);
+    return run_scenario(scenario, sim, out_dir, log, options);
 }
 
 } // namespace kestrel

@@ -12,6 +12,7 @@
 #include "dynamics/mass_model.h"
 #include "sim/environment.h"
 #include "sim/initial_conditions.h"
+#include "sim/snapshot.h"
 #include "sim/vehicle.h"
 
 #include <memory>
@@ -75,6 +76,11 @@ public:
     // derivative there, at the current time and inputs. Signals then describe that state.
     void set_state(const std::vector<double>& x);
     void derivative(std::vector<double>& xdot);
+
+    // Save and restore (see sim/snapshot.h). restore() throws std::invalid_argument when the snapshot's
+    // sizes are not this vehicle's; afterwards the status is ok and the run goes on from the snapshot.
+    SimulationSnapshot snapshot() const;
+    void restore(const SimulationSnapshot& s);
 
 private:
     void update_mass();

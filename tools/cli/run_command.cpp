@@ -1,9 +1,11 @@
 // kestrel run: load a script, fly it, write its outputs and print a one-screen summary.
 #include "commands.h"
 
+#include "script/checkpoint.h"
 #include "script/runner.h"
 #include "xml/error.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -36,15 +38,38 @@ void summary(const kestrel::Scenario& s, kestrel::Simulation& sim, const kestrel
 
 } // namespace
 
+std::optional<double> seconds(const std::string& text)
+{
+    double v = 0.0;
+    const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (r.ec != std::errc() || r.ptr != text.data() + text.size() || !std::isfinite(v))
+        return std::nullopt;
+    return v;
+}
+
 int command_run(const std::vector<std::string>& args)
 {
     std::string script;
     std::filesystem::path out_dir = "out";
+    kestrel::RunOptions options;
+    std::filesystem::path resume_file;
     for (std::size_t i = 0; i < args.size(); ++i) {
         if (args[i] == "--out" && i + 1 < args.size())
             out_dir = args[++i];
+        else if (args[i] == "--save-at" && i + 2 < args.size()) {
+            options.save_at = seconds(args[i + 1]);
+            if (!options.save_at) {
+                std::cerr << "kestrel run: --save-at wants a time in seconds, not '" << args[i + 1] << "'\n";
+                return 2;
+            }
+            options.save_file = args[i + 2];
+            i += 2;
+        } else if (args[i] == "--resume" && i + 1 < args.size())
+            resume_file = args[++i];
         else if (args[i] == "--help") {
-            std::cout << "usage: kestrel run [SCRIPT] [--out DIR]\n";
+            std::cout << "usage: kestrel run [SCRIPT] [--out DIR] [--save-at T FILE] [--resume FILE]\n"
+                         "  --save-at T FILE  write a checkpoint at simulated time T [s] and fly on\n"
+                         "  --resume FILE     go on from a checkpoint (its script unless SCRIPT is given)\n";
             return 0;
         } else if (!args[i].empty() && args[i][0] == '-') {
             std::cerr << "kestrel run: unknown option '" << args[i] << "'\n";
@@ -56,34 +81,50 @@ int command_run(const std::vector<std::string>& args)
             return 2;
         }
     }
-    if (script.empty())
-        script = KESTREL_DEFAULT_SCRIPT;
-
     std::optional<kestrel::Scenario> scenario;
+    std::optional<kestrel::Simulation> sim;
+    kestrel::Checkpoint checkpoint;
     try {
+        if (script.empty())
+            script = resume_file.empty() ? KESTREL_DEFAULT_SCRIPT : kestrel::checkpoint_script(resume_file).string();
         scenario = kestrel::load_scenario(script);
+        sim.emplace(scenario->vehicle, scenario->environment, scenario->step);
+        if (!resume_file.empty()) {
+            std::cerr << "resuming from " << std::filesystem::absolute(resume_file).string() << "\n";
+            checkpoint = kestrel::read_checkpoint(resume_file, *scenario, *sim);
+            options.resume = &checkpoint;
+        }
     } catch (const kestrel::LoadError& e) {
         std::cerr << e.what() << "\n";
         return 1;
     }
     for (const auto& note : scenario->notes)
         std::cerr << note << "\n";
+    if (options.save_at) {
+        const double from = options.resume ? checkpoint.time : scenario->start_time;
+        if (*options.save_at < from || *options.save_at > scenario->end_time()) {
+            std::cerr << "kestrel run: --save-at " << *options.save_at << " s is outside the run (" << from << " to "
+                      << scenario->end_time() << " s)\n";
+            return 2;
+        }
+        std::cerr << "checkpoint at t = " << *options.save_at << " s to "
+                  << std::filesystem::absolute(options.save_file).string() << "\n";
+    }
 
-    kestrel::Simulation sim(scenario->vehicle, scenario->environment, scenario->step);
     kestrel::RunResult result;
     try {
-        result = kestrel::run_scenario(*scenario, sim, out_dir, &std::cerr);
+        result = kestrel::run_scenario(*scenario, *sim, out_dir, &std::cerr, options);
     } catch (const std::runtime_error& e) {
         std::cerr << e.what() << "\n";
         return 3;
     }
     if (!result.ok) {
-        std::cerr << scenario->file.string() << ": error: the run stopped at t = " << sim.time()
+        std::cerr << scenario->file.string() << ": error: the run stopped at t = " << sim->time()
                   << " s: " << result.failure << "\n";
         for (const auto& p : result.outputs)
             std::cerr << "  incomplete output kept as " << p.string() << "\n";
         return 3;
     }
-    summary(*scenario, sim, result);
+    summary(*scenario, *sim, result);
     return 0;
 }

@@ -1,0 +1,37 @@
+// Checkpoints of scripted runs (kestrel run --save-at T FILE, --resume FILE): the simulation's
+// snapshot and the runner's progress in one text file of records (io/record_io.h). A fingerprint of the
+// script and aircraft files and of the vehicle's layout makes a resume with anything else an error, as
+// the run could not then be the one that was saved.
+#pragma once
+
+#include "script/run_progress.h"
+#include "script/scenario.h"
+#include "sim/simulation.h"
+
+#include <filesystem>
+
+namespace kestrel {
+
+struct Checkpoint {
+    std::filesystem::path script; // the script it was saved from
+    double time = 0.0;            // simulated time it was saved at [s]
+    std::uint64_t fingerprint = 0;
+    SimulationSnapshot sim;
+    RunProgress run;
+};
+
+// FNV-1a over the script and aircraft texts and the vehicle's signal and state names.
+std::uint64_t scenario_fingerprint(const Scenario& s);
+
+// Written as FILE.partial and renamed, so a checkpoint file is complete or absent.
+// Throws std::runtime_error when the file cannot be written.
+void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c);
+
+// The script a checkpoint file names (its first records only). Throws LoadError.
+std::filesystem::path checkpoint_script(const std::filesystem::path& file);
+
+// Reads the whole checkpoint for `s`, flown by simulations like `sim`. Throws LoadError naming the
+// file, line and record that is wrong (including a fingerprint that is not this script's).
+Checkpoint read_checkpoint(const std::filesystem::path& file, const Scenario& s, const Simulation& sim);
+
+} // namespace kestrel
