@@ -44,6 +44,22 @@
     <signal name="payload/passengers" unit="kg" initial="120" description="rear seats"/>
     <signal name="payload/baggage" unit="kg" initial="10" description="baggage area"/>
   </inputs>
+  <!-- Limits (POH section 2, normal category): never exceed 163 KIAS, +3.8/-1.52 g flaps up. Structure
+       points from the three-view (length 8.28 m, span 11.0 m, height 2.72 m, propeller ground clearance
+       11 in): the lowest propeller tip, the belly, the tail tie-down, the wing, stabilizer and fin tips. -->
+  <limits>
+    <structure_point name="propeller tip" unit="m">1.75 0 0.96</structure_point>
+    <structure_point name="nose belly" unit="m">1.0 0 0.5</structure_point>
+    <structure_point name="belly" unit="m">-0.9 0 0.45</structure_point>
+    <structure_point name="tail" unit="m">-4.3 0 0.2</structure_point>
+    <structure_point name="left wingtip" unit="m">-0.1 -5.5 -0.82</structure_point>
+    <structure_point name="right wingtip" unit="m">-0.1 5.5 -0.82</structure_point>
+    <structure_point name="left stabilizer tip" unit="m">-4.8 -1.7 -0.25</structure_point>
+    <structure_point name="right stabilizer tip" unit="m">-4.8 1.7 -0.25</structure_point>
+    <structure_point name="fin top" unit="m">-5.2 0 -1.98</structure_point>
+    <max_calibrated_airspeed unit="kt">163</max_calibrated_airspeed>
+    <load_factor min="-1.52" max="3.8"/>
+  </limits>
   <components>
   <!-- Autopilot, written only with control-system components (schemas/fcs.md). Each mode is engaged by
        an input (0 or 1) and has its target in an input. Outer loops command attitude, inner loops the

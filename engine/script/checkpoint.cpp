@@ -84,6 +84,7 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c)
         motions.insert(motions.end(), {static_cast<double>(m.target.kind), static_cast<double>(m.target.index),
                                        m.ramp ? 1.0 : 0.0, m.from, m.to, m.start, m.duration});
     out.doubles("run.motions", motions);
+    out.integer("run.limit-exceeded", r.limit_was_exceeded ? 1 : 0);
     out.integers("run.output-rows", r.output_rows);
     for (const auto& o : r.outputs)
         out.text("run.output", o);
@@ -162,6 +163,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& file, const Scenario& s,
         motion.duration = m[6];
         r.motions.push_back(motion);
     }
+    r.limit_was_exceeded = in.integer("run.limit-exceeded") != 0;
     r.output_rows = in.integers("run.output-rows", s.outputs.size());
     for (std::size_t i = 0; i < s.outputs.size(); ++i)
         r.outputs.push_back(in.text("run.output"));

@@ -29,6 +29,7 @@ struct RunProgress {
     std::vector<double> variables;      // script variables, SI
     std::vector<EventState> events;     // one per event, in file order
     std::vector<Motion> motions;
+    bool limit_was_exceeded = false;    // an aircraft limit was exceeded at the previous step
     std::vector<std::string> outputs;   // each output file's text so far, header included
     std::vector<std::uint64_t> output_rows;
 };

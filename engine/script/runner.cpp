@@ -227,7 +227,7 @@ bool start(const Scenario& s, Simulation& sim, std::ostream* log, RunResult& res
     return true;
 }
 
-void save(const Scenario& s, Simulation& sim, const Runner& runner, std::uint64_t iteration,
+void save(const Scenario& s, Simulation& sim, const Runner& runner, std::uint64_t iteration, bool limit_was_exceeded,
           std::vector<std::unique_ptr<CsvWriter>>& writers, const std::filesystem::path& file, std::ostream* log)
 {
     Checkpoint c;
@@ -236,6 +236,7 @@ void save(const Scenario& s, Simulation& sim, const Runner& runner, std::uint64_
     c.fingerprint = scenario_fingerprint(s);
     c.sim = sim.snapshot();
     c.run.iteration = iteration;
+    c.run.limit_was_exceeded = limit_was_exceeded;
     runner.progress(c.run);
     for (auto& w : writers) {
         c.run.outputs.push_back(w->text());
@@ -278,14 +279,34 @@ RunResult run_scenario(const Scenario& s, Simulation& sim, const std::filesystem
 
     Runner runner(s, sim, log, resume ? &resume->run : nullptr);
     bool saved = !options.save_at;
+    const bool has_limits = !sim.vehicle().limits.empty();
+    bool limit_was_exceeded = resume && resume->run.limit_was_exceeded;
     for (std::uint64_t n = resume ? resume->run.iteration : 0;; ++n) {
         // A checkpoint is taken before anything happens at its step, so a resume repeats nothing.
         if (!saved && due(*options.save_at, sim.time(), s.step)) {
-            save(s, sim, runner, n, writers, options.save_file, log);
+            save(s, sim, runner, n, limit_was_exceeded, writers, options.save_file, log);
             result.checkpoint = options.save_file;
             saved = true;
         }
-        const bool go_on = runner.events();
+        // The aircraft's <limits>, at the rise of an exceedance: a crash, an overspeed, an over-g.
+        bool limit_ends = false;
+        if (has_limits) {
+            const bool exceeded = sim.signal(sim.vehicle().core.limit_any) != 0.0;
+            if (exceeded && !limit_was_exceeded) {
+                const std::string what = sim.limit_message();
+                if (log)
+                    *log << "t = " << sim.time() << " s: limit exceeded: " << what << "\n";
+                if (result.limit.empty())
+                    result.limit = what;
+                if (s.on_limit == LimitAction::fail) {
+                    result.failure = "limit exceeded: " + what;
+                    break;
+                }
+                limit_ends = s.on_limit == LimitAction::end;
+            }
+            limit_was_exceeded = exceeded;
+        }
+        const bool go_on = !limit_ends && runner.events();
         if (!runner.failure().empty()) {
             result.failure = runner.failure();
             break;

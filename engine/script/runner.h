@@ -30,6 +30,7 @@ struct RunResult {
     double wall_seconds = 0.0;
     std::vector<std::filesystem::path> outputs; // written (complete) files, or partial ones on failure
     std::filesystem::path checkpoint;           // written, when one was asked for
+    std::string limit;                          // the first aircraft limit exceeded, in words ("" if none)
 };
 
 // Runs `scenario`, writing its outputs under `out_dir`, and logs events to `log` (may be null).

@@ -56,6 +56,13 @@ struct VariableSpec {
     double initial = 0.0; // SI
 };
 
+// What a run does when the aircraft exceeds one of its <limits> (a crash, an overspeed, an over-g).
+enum class LimitAction {
+    end,      // the flight ends there; the outputs are complete; kestrel run exits 4
+    fail,     // the run fails; the outputs are kept as .partial.csv; exit 3
+    carry_on, // logged, and the flight goes on
+};
+
 struct Scenario {
     std::filesystem::path file;
     std::string name;
@@ -70,6 +77,7 @@ struct Scenario {
     std::vector<VariableSpec> variables;
     std::vector<EventSpec> events;       // in file order
     std::optional<Condition> end_when;   // <end when="…"/>: stops the run, successfully
+    LimitAction on_limit = LimitAction::end; // <limits action="…"/>
     std::vector<OutputSpec> outputs;
     std::vector<std::string> notes; // resolved paths and other facts the run log shows
     double end_time() const { return start_time + static_cast<double>(step_count) * step; }

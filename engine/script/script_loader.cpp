@@ -242,6 +242,13 @@ Scenario load_scenario(const std::filesystem::path& path, const Registry& regist
             e.fail("event time " + e.required_attribute("time") + " lies outside the run (" + number(s.start_time) +
                    " s to " + number(end) + " s)");
     }
+    if (auto l = root.child("limits")) {
+        const std::string action = l->choice_attribute("action", {"end", "fail", "continue"}, "end");
+        s.on_limit = action == "end" ? LimitAction::end : action == "fail" ? LimitAction::fail : LimitAction::carry_on;
+        if (s.vehicle->limits.empty())
+            s.notes.push_back("note: the script sets <limits action=\"" + action + "\"> but the aircraft " +
+                              s.vehicle->file.string() + " has no <limits>");
+    }
     if (auto e = root.child("end"))
         s.end_when = read_condition(*e, "when", make_resolver(*s.vehicle, s.variables));
     for (const auto& o : root.children("output")) {

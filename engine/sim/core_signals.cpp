@@ -46,6 +46,16 @@ CoreSignals declare_core_signals(SignalCatalog& c)
     for (int i = 0; i < 3; ++i)
         s.cg[i] = add((std::string("mass/cg-") + axes[i]).c_str(), dim::length,
                       "centre of mass from the body reference point, body axes");
+    s.load_factor[0] = add("load-factor/axial", dim::none,
+                           "specific force (all but gravitation) along body x, in g0 = 9.80665 m/s²");
+    s.load_factor[1] = add("load-factor/side", dim::none, "specific force along body y, in g0");
+    s.load_factor[2] = add("load-factor/normal", dim::none,
+                           "specific force along body −z, in g0: 1 in level flight, what the pilot feels");
+    s.limit_contact = add("limits/structure-contact", dim::none,
+                          "1 while a <structure_point> of the aircraft's <limits> is at or below the ground");
+    s.limit_overspeed = add("limits/overspeed", dim::none, "1 while the calibrated airspeed exceeds the <limits> maximum");
+    s.limit_over_g = add("limits/over-g", dim::none, "1 while the normal load factor is outside the <limits> range");
+    s.limit_any = add("limits/exceeded", dim::none, "1 while any of the aircraft's <limits> is exceeded");
 
     s.lat = add("position/latitude", dim::angle, "geodetic latitude");
     s.first_derived = s.lat;
@@ -83,6 +93,9 @@ CoreSignals declare_core_signals(SignalCatalog& c)
         c.mutable_info(s.aero_moment[i]).component_readable = false;
     }
     c.mutable_info(s.gravity).component_readable = false;
+    for (SignalId id : {s.load_factor[0], s.load_factor[1], s.load_factor[2], s.limit_contact, s.limit_overspeed,
+                        s.limit_over_g, s.limit_any})
+        c.mutable_info(id).component_readable = false;
     return s;
 }
 

@@ -21,6 +21,9 @@ struct CoreSignals {
     SignalId mass;
     SignalId random_seed;               // input: the run's seed, mixed into every noise source's own
     SignalId cg[3];                     // centre of mass from the body reference point, body axes
+    SignalId load_factor[3];            // axial, side, normal: specific force / g0 (normal = −f_z/g0)
+    // The aircraft's <limits>, checked at every step's state: 1 while exceeded, else 0.
+    SignalId limit_contact, limit_overspeed, limit_over_g, limit_any;
     // Derived on demand, before outputs and events read them.
     SignalId lat, lon;
     SignalId eci[3], ecef[3], vel_eci[3], vel_ned[3];

@@ -1,5 +1,6 @@
 #include "sim/simulation.h"
 
+#include "atmosphere/airspeed.h"
 #include "earth/gravity.h"
 #include "sim/derived_signals.h"
 
@@ -86,6 +87,23 @@ void Simulation::reset(const InitialConditions& ic, double start_time)
     update_mass();
     k1_valid_ = false;
     ensure_evaluated();
+    check_vehicle_limits();
+}
+
+void Simulation::check_vehicle_limits()
+{
+    const Limits& limits = vehicle_->limits;
+    if (limits.empty())
+        return;
+    const CoreSignals& cs = vehicle_->core;
+    const double cas = limits.max_calibrated_airspeed
+                           ? calibrated_airspeed(signals_[cs.mach], signals_[cs.pressure])
+                           : 0.0;
+    limit_check_ = check_limits(limits, last_ground_up_bas_, last_ground_distance_, cas, signals_[cs.load_factor[2]]);
+    signals_[cs.limit_contact] = limit_check_.contact_point >= 0 ? 1.0 : 0.0;
+    signals_[cs.limit_overspeed] = limit_check_.overspeed ? 1.0 : 0.0;
+    signals_[cs.limit_over_g] = limit_check_.over_g ? 1.0 : 0.0;
+    signals_[cs.limit_any] = limit_check_.any() ? 1.0 : 0.0;
 }
 
 void Simulation::update_mass()
@@ -111,6 +129,7 @@ void Simulation::set_state(const std::vector<double>& x)
     update_mass();
     k1_valid_ = false;
     ensure_evaluated();
+    check_vehicle_limits();
 }
 
 SimulationSnapshot Simulation::snapshot() const
@@ -166,7 +185,10 @@ void Simulation::restore(const SimulationSnapshot& s)
     failure_.clear();
     k1_valid_ = s.k1_valid;
     derived_valid_ = false;
+    if (!vehicle_->limits.empty())
+        k1_valid_ = false; // the evaluation gives the ground plane the limits need (and the same signals)
     ensure_evaluated();
+    check_vehicle_limits();
 }
 
 void Simulation::derivative(std::vector<double>& xdot)
@@ -290,6 +312,14 @@ void Simulation::evaluate(const double* x, double* xdot, double t)
         sig[cs.aero_moment[i]] = aero_mom_cm[i];
     }
 
+    // Specific force: everything but gravitation, per unit mass (what an accelerometer at the CM reads).
+    const double per_g0 = 1.0 / (mass_.mass * StandardAtmosphere1976::g0);
+    sig[cs.load_factor[0]] = for_bas[0] * per_g0;
+    sig[cs.load_factor[1]] = for_bas[1] * per_g0;
+    sig[cs.load_factor[2]] = -for_bas[2] * per_g0;
+    last_ground_up_bas_ = view.ground_up_bas;
+    last_ground_distance_ = view.ground_distance;
+
     // Gravitation acts at the centre of mass, so it is evaluated there; its moment about O is S × g.
     const Vec3 r_cm_ecef = r_ecef + ecef2bas.transpose() * cm_bas;
     const Vec3 grav_ecef = gravitation_ecef(planet, r_cm_ecef);
@@ -361,6 +391,7 @@ bool Simulation::step()
         update_mass();
     k1_valid_ = false;
     ensure_evaluated();
+    check_vehicle_limits();
     return true;
 }
 

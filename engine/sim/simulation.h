@@ -67,6 +67,9 @@ public:
     const std::vector<double>& state() const { return x_; }
     const std::vector<double>& discrete_state() const { return z_; }
     const MassModel& mass_model() const { return mass_; }
+    // The aircraft's <limits> at the current state (also the limits/* signals), and in words.
+    const LimitCheck& limit_check() const { return limit_check_; }
+    std::string limit_message() const { return describe(vehicle_->limits, limit_check_); }
     // Name of state i, for messages.
     std::string state_name(std::size_t i) const;
 
@@ -87,6 +90,7 @@ private:
     void evaluate(const double* x, double* xdot, double t);
     void ensure_evaluated();
     bool check_finite(const std::vector<double>& x);
+    void check_vehicle_limits();
 
     std::shared_ptr<const Vehicle> vehicle_;
     Environment env_;
@@ -106,6 +110,10 @@ private:
     Vec3 ground_up_ecef_ = Vec3::Zero();     // its upward normal
     bool k1_valid_ = false;
     bool derived_valid_ = false;
+    // The ground plane as the last evaluation saw it, for the structure points of <limits>.
+    Vec3 last_ground_up_bas_ = Vec3(0.0, 0.0, -1.0);
+    double last_ground_distance_ = 0.0;
+    LimitCheck limit_check_;
 };
 
 } // namespace kestrel

@@ -84,10 +84,12 @@ std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, c
             vehicle->components.push_back(std::move(component));
         }
     }
+    if (auto limits = root.child("limits"))
+        vehicle->limits = read_limits(*limits);
     vehicle->component_state_info = ctx.states();
     vehicle->component_states = ctx.state_count();
     vehicle->component_hints = ctx.hint_count();
-    vehicle->needs_local_frame = ctx.local_frame_required();
+    vehicle->needs_local_frame = ctx.local_frame_required() || !vehicle->limits.points.empty();
     vehicle->derived_in_stage = ctx.derived_read();
     vehicle->discrete_names = ctx.discrete_names();
     vehicle->has_discrete = !vehicle->discrete_names.empty();

@@ -4,6 +4,7 @@
 #include "components/mass/mass_properties.h"
 #include "components/registry.h"
 #include "sim/core_signals.h"
+#include "sim/limits.h"
 #include "sim/signal_catalog.h"
 
 #include <filesystem>
@@ -21,6 +22,7 @@ public:
     SignalCatalog signals;
     CoreSignals core{};
     std::vector<std::unique_ptr<Component>> components;
+    Limits limits; // <limits>: structure points, never-exceed speed, load factors
     std::vector<BuildContext::StateInfo> component_state_info; // in state-vector order after the rigid body
     std::uint32_t component_states = 0;
     std::uint32_t component_hints = 0;

@@ -19,6 +19,10 @@
     <set signal="controls/flaps" value="0"/>
   </trim>
   <run step="0.01 s" end="60 s"/>
+  <!-- The autopilot keeps pulling, so the aircraft settles into a stalled descent of 4000 ft/min: the
+       run ends at 1500 ft, long after the stall, rather than at the ground (where its <limits> would
+       end it as a crash). -->
+  <end when="position/height-agl &lt; 1500 ft"/>
   <event time="0 s">
     <set signal="autopilot/airspeed" value="65 kt"/><set signal="autopilot/airspeed-hold-pitch" value="1"/>
     <set signal="autopilot/wing-leveler" value="1"/>

@@ -69,7 +69,9 @@ int command_run(const std::vector<std::string>& args)
         else if (args[i] == "--help") {
             std::cout << "usage: kestrel run [SCRIPT] [--out DIR] [--save-at T FILE] [--resume FILE]\n"
                          "  --save-at T FILE  write a checkpoint at simulated time T [s] and fly on\n"
-                         "  --resume FILE     go on from a checkpoint (its script unless SCRIPT is given)\n";
+                         "  --resume FILE     go on from a checkpoint (its script unless SCRIPT is given)\n"
+                         "exit status: 0 flown, 1 bad input, 2 bad usage, 3 the run failed (outputs kept as\n"
+                         "NAME.partial.csv), 4 the aircraft exceeded a <limits> entry and the flight ended there\n";
             return 0;
         } else if (!args[i].empty() && args[i][0] == '-') {
             std::cerr << "kestrel run: unknown option '" << args[i] << "'\n";
@@ -126,5 +128,11 @@ int command_run(const std::vector<std::string>& args)
         return 3;
     }
     summary(*scenario, *sim, result);
+    if (!result.limit.empty()) {
+        const bool ended = scenario->on_limit == kestrel::LimitAction::end;
+        std::printf("limit      %s%s\n", result.limit.c_str(), ended ? ": the flight ended there" : " (flown on)");
+        if (ended)
+            return 4;
+    }
     return 0;
 }
