@@ -23,7 +23,8 @@ SignalId BuildContext::read_signal(const XmlNode& where, const std::string& name
     if (!signals_.info(*id).component_readable)
         where.fail("signal '" + name + "' is computed from what the components return, so a component would read"
                    " the previous evaluation's value");
-    derived_read_ = derived_read_ || signals_.info(*id).derived;
+    if (signals_.info(*id).derived)
+        derived_reads_.push_back(*id);
     return *id;
 }
 

@@ -24,9 +24,9 @@ public:
     // A signal the component reads: it must already exist (core signals, the aircraft's inputs, or the
     // outputs of components declared above this one).
     // Reading a derived signal (attitude, climb rate, calibrated airspeed, …) makes the simulation compute
-    // them at every evaluation for this vehicle.
+    // it (and those computed with it) at every evaluation for this vehicle.
     SignalId read_signal(const XmlNode& where, const std::string& name) const;
-    bool derived_read() const { return derived_read_; }
+    const std::vector<SignalId>& derived_reads() const { return derived_reads_; }
     const SignalCatalog& signals() const { return signals_; }
 
     // Reserves continuous states (named for health messages) and table hints. A component reaches its
@@ -56,7 +56,7 @@ private:
     std::vector<std::string> discrete_names_;
     std::uint32_t hints_ = 0;
     bool local_frame_ = false;
-    mutable bool derived_read_ = false; // a fact found while reading, not part of the context's identity
+    mutable std::vector<SignalId> derived_reads_; // facts found while reading, not part of the context's identity
 };
 
 using ComponentFactory = std::function<std::unique_ptr<Component>(const XmlNode&, BuildContext&)>;

@@ -2,53 +2,92 @@
 
 #include "atmosphere/airspeed.h"
 #include "components/aero/air_angles.h"
-#include "earth/geodetic.h"
 #include "sim/simulation.h"
 
 #include <cmath>
 
 namespace kestrel {
 
-void write_derived_signals(const CoreSignals& cs, const Environment& env, const double* x, TableHint* wind_hints,
-                           double* sig)
+std::uint32_t derived_group(const CoreSignals& cs, SignalId id)
+{
+    const auto in = [id](const SignalId (&ids)[3]) { return id == ids[0] || id == ids[1] || id == ids[2]; };
+    if (id == cs.lat || id == cs.lon || in(cs.ecef))
+        return derived::position;
+    if (in(cs.eci) || in(cs.vel_eci))
+        return derived::inertial;
+    if (in(cs.vel_ned) || id == cs.climb_rate || id == cs.ground_speed)
+        return derived::ned;
+    if (id == cs.roll || id == cs.pitch || id == cs.yaw)
+        return derived::attitude;
+    if (id == cs.calibrated_airspeed || id == cs.equivalent_airspeed)
+        return derived::air_data;
+    if (id == cs.alpha || id == cs.beta)
+        return derived::air_angles;
+    if (in(cs.wind_ned))
+        return derived::wind;
+    return 0;
+}
+
+DerivedInputs derived_inputs(const Environment& env, const double* x, TableHint* wind_hints)
+{
+    DerivedInputs in;
+    in.r_ecef = Eigen::Map<const Vec3>(x + rigid::pos);
+    in.ecef2bas = quat_to_dcm(Eigen::Map<const Quat>(x + rigid::att));
+    in.vel_bas = Eigen::Map<const Vec3>(x + rigid::vel);
+    in.geo = ecef_to_geodetic(env.planet, in.r_ecef);
+    in.ecef2ned = ecef2ned(in.geo.lat, in.geo.lon);
+    in.wind_ned = env.wind.calm() ? Vec3::Zero() : env.wind.wind_ned(in.geo.h, wind_hints);
+    return in;
+}
+
+void write_derived_signals(const CoreSignals& cs, const Environment& env, const DerivedInputs& in,
+                           std::uint32_t groups, double* sig)
 {
     const Planet& planet = env.planet;
-    const Vec3 r_ecef = Eigen::Map<const Vec3>(x + rigid::pos);
-    const Mat3 ecef2bas = quat_to_dcm(Eigen::Map<const Quat>(x + rigid::att));
-    const Vec3 vel_bas = Eigen::Map<const Vec3>(x + rigid::vel);
-    const Geodetic geo = ecef_to_geodetic(planet, r_ecef);
-    const Mat3 ecef2ned_m = ecef2ned(geo.lat, geo.lon);
-
-    const Vec3 vel_ecef = ecef2bas.transpose() * vel_bas;
-    const Vec3 vel_ned = ecef2ned_m * vel_ecef;
-    const EulerAngles euler = dcm_to_euler(ecef2bas * ecef2ned_m.transpose());
-    // ECI coincides with ECEF at time 0 and the Earth has turned by ω·t since.
-    const Mat3 eci2ecef = rotation_z(planet.omega * sig[cs.time]);
-    const Vec3 r_eci = eci2ecef.transpose() * r_ecef;
-    const Vec3 vel_eci = eci2ecef.transpose() * (vel_ecef + Vec3(0.0, 0.0, planet.omega).cross(r_ecef));
-    const Vec3 wind_ned = env.wind.calm() ? Vec3::Zero() : env.wind.wind_ned(geo.h, wind_hints);
-    const Vec3 vel_air_bas = vel_bas - ecef2bas * (ecef2ned_m.transpose() * wind_ned);
-    const AirAngles angles = air_angles(vel_air_bas);
-
-    for (int i = 0; i < 3; ++i) {
-        sig[cs.eci[i]] = r_eci[i];
-        sig[cs.ecef[i]] = r_ecef[i];
-        sig[cs.vel_eci[i]] = vel_eci[i];
-        sig[cs.vel_ned[i]] = vel_ned[i];
-        sig[cs.wind_ned[i]] = wind_ned[i];
+    const Vec3 vel_ecef = in.ecef2bas.transpose() * in.vel_bas;
+    if (groups & derived::position) {
+        sig[cs.lat] = in.geo.lat;
+        sig[cs.lon] = in.geo.lon;
+        for (int i = 0; i < 3; ++i)
+            sig[cs.ecef[i]] = in.r_ecef[i];
     }
-    sig[cs.lat] = geo.lat;
-    sig[cs.lon] = geo.lon;
-    sig[cs.roll] = euler.roll;
-    sig[cs.pitch] = euler.pitch;
-    sig[cs.yaw] = euler.yaw;
-    sig[cs.climb_rate] = -vel_ned.z();
-    sig[cs.ground_speed] = std::hypot(vel_ned.x(), vel_ned.y());
-    sig[cs.calibrated_airspeed] = calibrated_airspeed(sig[cs.mach], sig[cs.pressure]);
-    sig[cs.equivalent_airspeed] =
-        sig[cs.true_airspeed] * std::sqrt(sig[cs.density] / StandardAtmosphere1976::sea_level_density);
-    sig[cs.alpha] = angle_of_attack(angles);
-    sig[cs.beta] = sideslip_angle(angles);
+    if (groups & derived::inertial) {
+        // ECI coincides with ECEF at time 0 and the Earth has turned by ω·t since.
+        const Mat3 eci2ecef = rotation_z(planet.omega * sig[cs.time]);
+        const Vec3 r_eci = eci2ecef.transpose() * in.r_ecef;
+        const Vec3 vel_eci = eci2ecef.transpose() * (vel_ecef + Vec3(0.0, 0.0, planet.omega).cross(in.r_ecef));
+        for (int i = 0; i < 3; ++i) {
+            sig[cs.eci[i]] = r_eci[i];
+            sig[cs.vel_eci[i]] = vel_eci[i];
+        }
+    }
+    if (groups & derived::ned) {
+        const Vec3 vel_ned = in.ecef2ned * vel_ecef;
+        for (int i = 0; i < 3; ++i)
+            sig[cs.vel_ned[i]] = vel_ned[i];
+        sig[cs.climb_rate] = -vel_ned.z();
+        sig[cs.ground_speed] = std::hypot(vel_ned.x(), vel_ned.y());
+    }
+    if (groups & derived::attitude) {
+        const EulerAngles euler = dcm_to_euler(in.ecef2bas * in.ecef2ned.transpose());
+        sig[cs.roll] = euler.roll;
+        sig[cs.pitch] = euler.pitch;
+        sig[cs.yaw] = euler.yaw;
+    }
+    if (groups & derived::air_data) {
+        sig[cs.calibrated_airspeed] = calibrated_airspeed(sig[cs.mach], sig[cs.pressure]);
+        sig[cs.equivalent_airspeed] =
+            sig[cs.true_airspeed] * std::sqrt(sig[cs.density] / StandardAtmosphere1976::sea_level_density);
+    }
+    if (groups & derived::air_angles) {
+        const Vec3 vel_air_bas = in.vel_bas - in.ecef2bas * (in.ecef2ned.transpose() * in.wind_ned);
+        const AirAngles angles = air_angles(vel_air_bas);
+        sig[cs.alpha] = angle_of_attack(angles);
+        sig[cs.beta] = sideslip_angle(angles);
+    }
+    if (groups & derived::wind)
+        for (int i = 0; i < 3; ++i)
+            sig[cs.wind_ned[i]] = in.wind_ned[i];
 }
 
 } // namespace kestrel

@@ -1,16 +1,48 @@
 // The derived signals: what outputs, events and some components read but the equations of motion do
 // not need (Euler angles, ECI and NED velocity, latitude and longitude, air data). They are computed from
-// a state vector and the stage signals already written (time, height, Mach, pressure, density, TAS).
+// a state vector and the stage signals already written (time, height, Mach, pressure, density, TAS), in
+// groups, so that a vehicle whose components read a few of them at every RK4 stage pays for those only.
 #pragma once
 
+#include "earth/geodetic.h"
+#include "math/rotation.h"
 #include "math/table.h"
 #include "sim/core_signals.h"
 #include "sim/environment.h"
 
+#include <cstdint>
+
 namespace kestrel {
 
-// `wind_hints`: the three table hints of the wind profile.
-void write_derived_signals(const CoreSignals& cs, const Environment& env, const double* x, TableHint* wind_hints,
-                           double* sig);
+// Signals computed together, as bits of a mask.
+namespace derived {
+inline constexpr std::uint32_t position = 1;    // latitude, longitude, ECEF
+inline constexpr std::uint32_t inertial = 2;    // ECI position and velocity
+inline constexpr std::uint32_t ned = 4;         // NED velocity, climb rate, ground speed
+inline constexpr std::uint32_t attitude = 8;    // Euler angles
+inline constexpr std::uint32_t air_data = 16;   // calibrated and equivalent airspeed
+inline constexpr std::uint32_t air_angles = 32; // angle of attack, sideslip
+inline constexpr std::uint32_t wind = 64;       // wind in NED
+inline constexpr std::uint32_t all = 127;
+} // namespace derived
+
+// The group a derived signal belongs to (0 for any other signal).
+std::uint32_t derived_group(const CoreSignals& cs, SignalId id);
+
+// What every group is computed from.
+struct DerivedInputs {
+    Vec3 r_ecef;
+    Mat3 ecef2bas;
+    Vec3 vel_bas;   // relative to the Earth
+    Geodetic geo;
+    Mat3 ecef2ned;
+    Vec3 wind_ned;
+};
+
+// From a state vector. `wind_hints`: the three table hints of the wind profile.
+DerivedInputs derived_inputs(const Environment& env, const double* x, TableHint* wind_hints);
+
+void write_derived_signals(const CoreSignals& cs, const Environment& env, const DerivedInputs& in,
+                           std::uint32_t groups, double* sig);
 
 } // namespace kestrel

@@ -230,7 +230,7 @@ void Simulation::evaluate(const double* x, double* xdot, double t)
     const Mat3 ecef2bas = quat_to_dcm(att);
     // Only the wind and the ground need the local NED axes; otherwise the height is all a stage needs.
     const bool windy = !env_.wind.calm();
-    const bool local = windy || vehicle_->needs_local_frame;
+    const bool local = windy || vehicle_->needs_local_frame || vehicle_->derived_in_stage;
     const Geodetic geo = local ? ecef_to_geodetic(planet, r_ecef) : Geodetic{0.0, 0.0, ecef_to_height(planet, r_ecef)};
     const Mat3 ned2ecef = local ? Mat3(ecef2ned(geo.lat, geo.lon).transpose()) : Mat3::Identity();
     const AirState air = env_.atmosphere.at_geometric_height(geo.h);
@@ -243,10 +243,9 @@ void Simulation::evaluate(const double* x, double* xdot, double t)
     view.time = t;
     view.vel_bas = vel_bas;
     view.vel_air_bas = vel_bas;
-    if (windy) {
-        const Vec3 wind_ned = env_.wind.wind_ned(geo.h, &hints_[vehicle_->component_hints]);
+    const Vec3 wind_ned = windy ? env_.wind.wind_ned(geo.h, &hints_[vehicle_->component_hints]) : Vec3::Zero();
+    if (windy)
         view.vel_air_bas -= ecef2bas * (ned2ecef * wind_ned);
-    }
     if (local) {
         view.ned2bas = ecef2bas * ned2ecef;
         if (env_.ground.slope == 0.0) {
@@ -287,8 +286,12 @@ void Simulation::evaluate(const double* x, double* xdot, double t)
     sig[cs.mach] = view.mach;
     sig[cs.dynamic_pressure] = view.dynamic_pressure;
 
-    if (vehicle_->derived_in_stage)
-        write_derived_signals(cs, env_, x, &hints_[vehicle_->component_hints], sig);
+    if (vehicle_->derived_in_stage) {
+        // What the components read, from what this evaluation has computed already: the values are those
+        // derived_inputs() would give from the state.
+        const DerivedInputs in{r_ecef, ecef2bas, vel_bas, geo, ned2ecef.transpose(), wind_ned};
+        write_derived_signals(cs, env_, in, vehicle_->derived_stage_groups, sig);
+    }
 
     // Forces and moments about O from every component (eq. 2.3-2.4).
     Vec3 for_bas = Vec3::Zero(), mom_bas = Vec3::Zero();
@@ -412,9 +415,10 @@ void Simulation::refresh_derived()
 {
     if (derived_valid_)
         return;
-    // Vehicles whose components read derived signals have them from every evaluation already.
-    if (!vehicle_->derived_in_stage)
-        write_derived_signals(vehicle_->core, env_, x_.data(), &hints_[vehicle_->component_hints], signals_.data());
+    // Those the components read were computed with every evaluation already.
+    const std::uint32_t groups = derived::all & ~vehicle_->derived_stage_groups;
+    TableHint* wind_hints = &hints_[vehicle_->component_hints];
+    write_derived_signals(vehicle_->core, env_, derived_inputs(env_, x_.data(), wind_hints), groups, signals_.data());
     derived_valid_ = true;
 }
 

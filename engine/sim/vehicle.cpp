@@ -1,5 +1,7 @@
 #include "sim/vehicle.h"
 
+#include "sim/derived_signals.h"
+
 namespace kestrel {
 namespace {
 
@@ -90,7 +92,9 @@ std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, c
     vehicle->component_states = ctx.state_count();
     vehicle->component_hints = ctx.hint_count();
     vehicle->needs_local_frame = ctx.local_frame_required() || !vehicle->limits.points.empty();
-    vehicle->derived_in_stage = ctx.derived_read();
+    for (SignalId id : ctx.derived_reads())
+        vehicle->derived_stage_groups |= derived_group(vehicle->core, id);
+    vehicle->derived_in_stage = vehicle->derived_stage_groups != 0;
     vehicle->discrete_names = ctx.discrete_names();
     vehicle->has_discrete = !vehicle->discrete_names.empty();
     for (const auto& c : vehicle->components)

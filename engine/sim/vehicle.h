@@ -30,7 +30,8 @@ public:
     bool has_discrete = false;
     bool needs_local_frame = false; // some component reads FlightView::ned2bas
     bool variable_mass = false;     // some component adds mass
-    bool derived_in_stage = false;  // some component reads a derived signal: compute them every evaluation
+    bool derived_in_stage = false;  // some component reads a derived signal: compute it every evaluation
+    std::uint32_t derived_stage_groups = 0; // the groups of those signals (sim/derived_signals.h)
 };
 
 // The index among the vehicle's component states of the state called `name`; fails at `where`, listing
