@@ -13,8 +13,10 @@ namespace kestrel {
 inline double impact_pressure(double mach, double pressure)
 {
     const double m2 = mach * mach;
-    if (mach < 1.0)
-        return pressure * (std::pow(1.0 + 0.2 * m2, 3.5) - 1.0);
+    if (mach < 1.0) {
+        const double x = 1.0 + 0.2 * m2;
+        return pressure * (x * x * x * std::sqrt(x) - 1.0); // x^3.5, a few ulp from pow and far cheaper
+    }
     // Behind a normal shock: p_t2/p = (1.2 M²)^3.5 · (6 / (7M² − 1))^2.5.
     return pressure * (std::pow(1.2 * m2, 3.5) * std::pow(6.0 / (7.0 * m2 - 1.0), 2.5) - 1.0);
 }

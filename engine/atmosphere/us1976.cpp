@@ -41,12 +41,13 @@ constexpr double H_min = Atm::geopotential_from_geometric(Atm::min_geometric_hei
 constexpr double H_max = Atm::geopotential_from_geometric(Atm::max_geometric_height);
 constexpr double H_mw_start = Atm::geopotential_from_geometric(mw_ratio_z0);
 
-// Index of the layer holding H; layers[0] extends below 0 and the last above 84.852 km.
+// Index of the layer holding H; layers[0] extends below 0 and the last above 84.852 km. Searched
+// from the ground up: aircraft fly in the first layer or two.
 int layer_index(double H)
 {
-    int j = static_cast<int>(layers.size()) - 1;
-    while (j > 0 && H < layers[static_cast<std::size_t>(j)].H)
-        --j;
+    int j = 0;
+    while (j + 1 < static_cast<int>(layers.size()) && H >= layers[static_cast<std::size_t>(j + 1)].H)
+        ++j;
     return j;
 }
 

@@ -16,21 +16,33 @@ struct Geodetic {
 // Geodetic position -> ECEF position [m] (eq. 1.5-1.9). Works for a sphere (f = 0) too.
 Eigen::Vector3d geodetic_to_ecef(const Planet& planet, const Geodetic& g);
 
-// ECEF position [m] -> geodetic position, Zhu's closed form (eq. 1.10-1.26), longitude by
+// ECEF position [m] -> geodetic position by two passes of Bowring's iteration, which reach what
+// Zhu's closed form (eq. 1.10-1.26) gives to round-off for a third of the work; longitude by
 // atan2(y, x) (errata, eq. 1.27: the printed arctan(y/x) loses the quadrant).
-// - Sphere (f = 0): direct spherical formula (the closed form divides by e^2 = 0 there).
+// - Sphere (f = 0): direct spherical formula.
 // - On the polar axis (r = 0): latitude is exactly +-90 deg, longitude 0.
-// - Deep inside the planet (within about e^2 a = 43 km of the centre for WGS-84, where the closed
-//   form breaks down) the result is only an approximation, but always finite; the centre itself
-//   gives lat = 0, lon = 0, h = -a.
+// - Deep inside the planet (within about e^2 a = 43 km of the centre for WGS-84, where the
+//   iteration has no good start) the result is only an approximation, but always finite; the
+//   centre itself gives lat = 0, lon = 0, h = -a.
 // Round trip with geodetic_to_ecef() is exact to 1e-6 m from -10 km to 1000 km at every latitude.
 Geodetic ecef_to_geodetic(const Planet& planet, const Eigen::Vector3d& r_ecef);
 
-// PASSIVE rotation from ECEF to local NED at geodetic (lat, lon) [rad]:
-// v_ned = ecef2ned(lat, lon) * v_ecef. Its transpose turns NED components into ECEF ones.
-// The height alone, as ecef_to_geodetic gives it, without the two arctangents of the angles.
+// The height alone, to the same round-off (~1e-9 m) as ecef_to_geodetic gives it: one pass of the
+// iteration is enough for it, and no arctangent.
 double ecef_to_height(const Planet& planet, const Eigen::Vector3d& r_ecef);
 
+// PASSIVE rotation from ECEF to local NED at geodetic (lat, lon) [rad]:
+// v_ned = ecef2ned(lat, lon) * v_ecef. Its transpose turns NED components into ECEF ones.
 Eigen::Matrix3d ecef2ned(double lat, double lon);
+
+// ecef_to_geodetic and ecef2ned of its result at once, for a stage that needs the local axes: the
+// sines and cosines come from the geometry (the normal's direction, y/r and x/r), not from sin and
+// cos of the angles, which saves four trigonometric calls; they agree to a few ulp.
+struct GeodeticFrame {
+    Geodetic geo{0.0, 0.0, 0.0};
+    double sin_lat = 0.0, cos_lat = 1.0, sin_lon = 0.0, cos_lon = 1.0;
+    Eigen::Matrix3d ecef2ned = Eigen::Matrix3d::Identity();
+};
+GeodeticFrame geodetic_frame(const Planet& planet, const Eigen::Vector3d& r_ecef);
 
 } // namespace kestrel

@@ -19,6 +19,11 @@ struct EulerAngles {
     double yaw = 0.0;   // Ψ
 };
 
+// atan2(y, x) to within 1 ulp in about a third of the instructions of the libm one (fdlibm's
+// reduction and polynomial): angles of attack, sideslip, latitude and Euler angles need one to four per
+// evaluation each. Zeros, infinities and NaN give exactly what std::atan2 gives.
+double fast_atan2(double y, double x);
+
 // T(Φ, Θ, Ψ) of eq. 1.4: the passive rotation from a frame (e.g. NED) to the frame turned by the
 // Tait-Bryan angles ψ-θ-φ in z-y-x order (e.g. body axes).
 Mat3 euler_to_dcm(const EulerAngles& e);

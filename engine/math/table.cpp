@@ -90,8 +90,7 @@ inline Bracket bracket(const std::vector<double>& xs, double q, TableHint& hint)
     return {i, i + 1, (q - x[i]) / (x[i + 1] - x[i])};
 }
 
-// Exact at t == 0, which is what breakpoints and clamped ends produce.
-inline double lerp(double a, double b, double t) noexcept { return a + t * (b - a); }
+using table_detail::lerp;
 
 constexpr double k_nan = std::numeric_limits<double>::quiet_NaN();
 
@@ -103,7 +102,7 @@ Table1D::Table1D(std::vector<double> x, std::vector<double> y) : x_(std::move(x)
     check_values(y_, x_.size(), "one per breakpoint");
 }
 
-double Table1D::operator()(double x, TableHint& hint) const noexcept
+double Table1D::lookup(double x, TableHint& hint) const noexcept
 {
     if (std::isnan(x))
         return k_nan;
@@ -138,7 +137,7 @@ Table2D Table2D::from_rows(std::vector<double> x, std::vector<double> y,
     return Table2D(std::move(x), std::move(y), std::move(flat));
 }
 
-double Table2D::operator()(double x, double y, TableHint& hint_x, TableHint& hint_y) const noexcept
+double Table2D::lookup(double x, double y, TableHint& hint_x, TableHint& hint_y) const noexcept
 {
     if (std::isnan(x) || std::isnan(y))
         return k_nan;
@@ -161,8 +160,8 @@ Table3D::Table3D(std::vector<double> x, std::vector<double> y, std::vector<doubl
                      std::to_string(z_.size()) + " breakpoints");
 }
 
-double Table3D::operator()(double x, double y, double z, TableHint& hint_x, TableHint& hint_y,
-                           TableHint& hint_z) const noexcept
+double Table3D::lookup(double x, double y, double z, TableHint& hint_x, TableHint& hint_y,
+                       TableHint& hint_z) const noexcept
 {
     if (std::isnan(x) || std::isnan(y) || std::isnan(z))
         return k_nan;

@@ -3,6 +3,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
 #include <initializer_list>
 #include <limits>
@@ -271,4 +272,54 @@ TEST_CASE("ecef2ned is a proper rotation at every latitude and longitude", "[ear
             CHECK(m.determinant() == Approx(1.0).epsilon(1e-15));
         }
     });
+}
+
+TEST_CASE("ecef_to_height gives the geodetic height to round-off at every latitude from -10 km to 1000 km",
+          "[earth][geodetic]")
+{
+    for (const Planet& planet : {wgs84(), nasa_sphere()}) {
+        double worst = 0.0, worst_vs_geodetic = 0.0;
+        for_each_latitude([&](double lat) {
+            for (double lon_deg : longitudes_deg)
+                for (double h : heights_m) {
+                    const Eigen::Vector3d r = geodetic_to_ecef(planet, {lat, lon_deg * deg, h});
+                    const double height = ecef_to_height(planet, r);
+                    worst = std::max(worst, std::abs(height - h));
+                    worst_vs_geodetic = std::max(worst_vs_geodetic, std::abs(height - ecef_to_geodetic(planet, r).h));
+                }
+        });
+        INFO("worst height error " << worst << " m, worst difference from ecef_to_geodetic " << worst_vs_geodetic << " m");
+        // A few ulp of 6.4e6 m: the round-off of the ECEF coordinates themselves.
+        CHECK(worst < 1e-8);
+        CHECK(worst_vs_geodetic < 1e-8);
+    }
+}
+
+TEST_CASE("geodetic_frame is ecef_to_geodetic with ecef2ned of its result, without trigonometric calls",
+          "[earth][geodetic][ned]")
+{
+    for (const Planet& planet : {wgs84(), nasa_sphere()}) {
+        double worst = 0.0;
+        for_each_latitude([&](double lat) {
+            for (double lon_deg : longitudes_deg)
+                for (double h : heights_m) {
+                    const Eigen::Vector3d r = geodetic_to_ecef(planet, {lat, lon_deg * deg, h});
+                    const Geodetic g = ecef_to_geodetic(planet, r);
+                    const GeodeticFrame f = geodetic_frame(planet, r);
+                    REQUIRE(f.geo.lat == g.lat);
+                    REQUIRE(f.geo.lon == g.lon);
+                    REQUIRE(f.geo.h == g.h);
+                    worst = std::max(worst, (f.ecef2ned - ecef2ned(g.lat, g.lon)).cwiseAbs().maxCoeff());
+                }
+        });
+        INFO("worst element difference " << worst);
+        CHECK(worst < 1e-15);
+    }
+    // The centre and the poles keep ecef_to_geodetic's conventions.
+    const Planet planet = wgs84();
+    const GeodeticFrame centre = geodetic_frame(planet, Eigen::Vector3d::Zero());
+    CHECK((centre.ecef2ned - ecef2ned(0.0, 0.0)).norm() == 0.0);
+    const GeodeticFrame pole = geodetic_frame(planet, Eigen::Vector3d(0.0, 0.0, planet.b + 100.0));
+    CHECK(pole.geo.lat == pi / 2);
+    CHECK((pole.ecef2ned - ecef2ned(pi / 2, 0.0)).norm() < 1e-16);
 }

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 using namespace kestrel;
 using namespace kestrel::test;
@@ -269,4 +270,46 @@ TEST_CASE("bad <wheel> input is a located error naming the element", "[gear][bad
                                          "<rolling_factor>1.5</rolling_factor><kinetic_speed unit=\"m/s\">0.5</kinetic_speed>") ==
           "");
     CHECK(load_error("<steering signal=\"controls/nose-wheel\" max=\"10 deg\"/>", "<caster/>") == "");
+}
+
+TEST_CASE("off the ground the wheel makes no force and its bristle relaxes as tyre_friction gives with F_N = 0",
+          "[gear]")
+{
+    GearTempDir dir;
+    const auto v = load_box(dir, box_xml());
+    Simulation sim(v, Environment{}, 0.01);
+    // 1.5 m: within the struts' reach (the contact is worked out, it is open); 50 m: beyond any reach.
+    for (double h : {1.5, 50.0}) {
+        auto ic = on_ground(h);
+        ic.vel_ned = Vec3(20.0, 3.0, -1.0);
+        sim.reset(ic);
+        std::vector<double> x = sim.state();
+        std::size_t first = x.size();
+        for (std::size_t i = 0; i < x.size(); ++i)
+            if (sim.state_name(i) == "gear/nose/deflection-rolling")
+                first = i;
+        REQUIRE(first + 1 < x.size());
+        x[first] = 0.003;
+        x[first + 1] = -0.002;
+        sim.set_state(x);
+        std::vector<double> xdot;
+        sim.derivative(xdot);
+
+        TyreFrictionInput in;
+        in.deflection = Vec2(0.003, -0.002);
+        in.mu_static = 0.9;
+        in.mu_kinetic = 0.7;
+        in.mu_rolling = 0.02;
+        in.stiffness = 3.2e4; // the bristle defaults to the strut's spring and damper
+        in.damping = 7.0e3;
+        const TyreFrictionOutput expected = tyre_friction(in);
+        INFO("h = " << h << " m");
+        CHECK(xdot[first] == expected.deflection_rate.x());
+        CHECK(xdot[first + 1] == expected.deflection_rate.y());
+        CHECK(expected.force.norm() == 0.0);
+        for (const char* s : {"gear/nose/normal-force", "gear/nose/friction-force-x", "gear/nose/friction-force-y",
+                              "gear/nose/friction-force-z", "gear/nose/on-ground", "gear/nose/slip-speed",
+                              "gear/nose/rolling-speed", "gear/nose/compression-rate"})
+            CHECK(sim.signal(signal_id(*v, s)) == 0.0);
+    }
 }

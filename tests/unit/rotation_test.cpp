@@ -6,7 +6,11 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -257,4 +261,53 @@ TEST_CASE("integrating eq. 2.28 at any constant body rate gives the passive rota
         const Mat3 expected = passive_axis_angle(w.normalized(), w.norm() * t) * quat_to_dcm(q0);
         REQUIRE((quat_to_dcm(q) - expected).cwiseAbs().maxCoeff() < 1e-11);
     }
+}
+
+namespace {
+
+// Distance in units in the last place between two finite doubles of the same sign.
+std::int64_t ulp_distance(double a, double b)
+{
+    std::int64_t ia = 0, ib = 0;
+    std::memcpy(&ia, &a, sizeof a);
+    std::memcpy(&ib, &b, sizeof b);
+    return ia > ib ? ia - ib : ib - ia;
+}
+
+} // namespace
+
+TEST_CASE("fast_atan2 is within 1 ulp of std::atan2 in every quadrant and exact at zeros and infinities", "[rotation]")
+{
+    std::mt19937_64 rng(2024);
+    std::uniform_real_distribution<double> angle(-std::numbers::pi, std::numbers::pi);
+    std::uniform_real_distribution<double> log_r(-30.0, 30.0);
+    std::uniform_real_distribution<double> small(-0.5, 0.5);
+    std::int64_t worst = 0;
+    for (int n = 0; n < 200000; ++n) {
+        double y = 0.0, x = 0.0;
+        if (n % 2 == 0) {
+            const double a = angle(rng), r = std::exp(log_r(rng));
+            y = r * std::sin(a);
+            x = r * std::cos(a);
+        } else { // angles of attack and sideslip: near the x axis, either way round
+            y = small(rng);
+            x = (n % 4 == 1 ? 1.0 : -1.0) * (1.0 + small(rng));
+        }
+        const double fast = fast_atan2(y, x), libm = std::atan2(y, x);
+        REQUIRE(std::signbit(fast) == std::signbit(libm));
+        worst = std::max(worst, ulp_distance(fast, libm));
+        REQUIRE(std::abs(fast) <= std::numbers::pi);
+    }
+    CHECK(worst <= 1);
+
+    const double inf = std::numeric_limits<double>::infinity();
+    for (double y : {0.0, -0.0, 1.0, -1.0, inf, -inf})
+        for (double x : {0.0, -0.0, 1.0, -1.0, inf, -inf}) {
+            INFO("y " << y << " x " << x);
+            const double fast = fast_atan2(y, x), libm = std::atan2(y, x);
+            CHECK(fast == libm);
+            CHECK(std::signbit(fast) == std::signbit(libm));
+        }
+    CHECK(std::isnan(fast_atan2(std::numeric_limits<double>::quiet_NaN(), 1.0)));
+    CHECK(std::isnan(fast_atan2(1.0, std::numeric_limits<double>::quiet_NaN())));
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 namespace kestrel {
 
@@ -14,14 +15,6 @@ bool CoefficientSet::damps(int rate_axis) const
             if (t.kind == CoefficientTerm::Kind::damping && t.rate_axis == rate_axis)
                 return true;
     return false;
-}
-
-void CoefficientSet::add_to(const CoefficientInputs& in, const CoefficientTables& tables, TableHint* hints,
-                            double out[6]) const
-{
-    for (int i = 0; i < 6; ++i)
-        if (!c[i].empty())
-            out[i] += c[i].evaluate(in, tables, hints);
 }
 
 CoefficientSet read_coefficient_set(const XmlNode& node, BuildContext& ctx, CoefficientTables& tables,
@@ -35,21 +28,9 @@ CoefficientSet read_coefficient_set(const XmlNode& node, BuildContext& ctx, Coef
         if (!(allowed & (1u << i)))
             element->fail(std::string("<") + coefficient_element[i] + "> is not allowed here: " + why_not);
         set.c[i] = read_coefficient(*element, ctx, tables, next_hint);
+        set.present_index[set.present_count++] = static_cast<std::uint8_t>(i);
     }
     return set;
-}
-
-LocalFlow local_flow(const FlightView& flight, const Vec3& r_bas)
-{
-    LocalFlow f;
-    // Eq. 2.50: the air-relative velocity of the point; the air mass does not rotate with the body.
-    f.vel_bas = flight.vel_air_bas + flight.omg_rel_bas.cross(r_bas);
-    f.angles = air_angles(f.vel_bas);
-    f.alpha = angle_of_attack(f.angles);
-    f.beta = sideslip_angle(f.angles);
-    f.qbar = 0.5 * flight.air.density * f.angles.airspeed * f.angles.airspeed;
-    f.mach = f.angles.airspeed / flight.air.speed_of_sound;
-    return f;
 }
 
 void GroundEffect::read(const XmlNode& parent, BuildContext& ctx, std::uint32_t& next_hint)
@@ -83,15 +64,15 @@ void GroundEffect::read(const XmlNode& parent, BuildContext& ctx, std::uint32_t&
     drag_ = read_factor("drag");
     if (!lift_ && !drag_)
         node->fail("empty <ground_effect>: give a <lift> or a <drag> factor table");
+    // Above the last breakpoint of each table both factors are their end values (a missing one is 1).
+    for (const auto* table : {&lift_, &drag_})
+        if (*table)
+            flat_above_ = std::max(flat_above_, (*table)->x().back());
+    lift_far_ = lift_ ? lift_->y().back() : 1.0;
+    drag_far_ = drag_ ? drag_->y().back() : 1.0;
     hint_ = next_hint;
     next_hint += 2;
     ctx.add_hints(2);
-}
-
-void GroundEffect::factors(double height_agl, TableHint* hints, double& lift, double& drag) const
-{
-    lift = lift_ ? (*lift_)(height_agl, hints[hint_]) : 1.0;
-    drag = drag_ ? (*drag_)(height_agl, hints[hint_ + 1]) : 1.0;
 }
 
 void Compressibility::read(const XmlNode& parent)
@@ -105,25 +86,6 @@ void Compressibility::read(const XmlNode& parent)
         if (!(max_mach_ > 0.0 && max_mach_ < 1.0))
             node->fail("max_mach must lie between 0 and 1 (the Prandtl–Glauert factor is infinite at M = 1)");
     }
-}
-
-double Compressibility::drag_factor(double mach) const
-{
-    if (!on_)
-        return 1.0;
-    const double m = std::min(std::abs(mach), max_mach_);
-    return 1.0 / std::sqrt(1.0 - m * m);
-}
-
-ForceMoment surface_loads(const LocalFlow& flow, const Vec3& r_ac_bas, double area, double length, const double coef[6])
-{
-    ForceMoment fm;
-    const double q_s = flow.qbar * area;
-    // Eq. 2.53-2.55 along the aerodynamic axes, eq. 2.59 into body axes.
-    fm.for_bas = aero_to_body(flow.angles, q_s * Vec3(coef[c_drag], coef[c_side], coef[c_lift]));
-    // Eq. 2.56-2.58 about body axes at the aerodynamic centre, then the arm of the force (eq. 2.60).
-    fm.mom_bas = q_s * length * Vec3(coef[c_roll], coef[c_pitch], coef[c_yaw]) + r_ac_bas.cross(fm.for_bas);
-    return fm;
 }
 
 void require_damping_lengths(const XmlNode& node, const CoefficientSet& set, double span, double chord,

@@ -14,6 +14,9 @@
 #include "components/aero/coefficient.h"
 #include "components/component.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <optional>
 
 namespace kestrel {
@@ -24,12 +27,21 @@ inline constexpr const char* coefficient_element[6] = {"drag", "side", "lift", "
 
 struct CoefficientSet {
     Coefficient c[6];
+    // The indices of the present coefficients, in order (set by read_coefficient_set).
+    std::uint8_t present_index[6] = {};
+    int present_count = 0;
     bool present(int i) const { return !c[i].empty(); }
     bool any_moment() const { return present(c_roll) || present(c_pitch) || present(c_yaw); }
     // True if any coefficient has a <damping rate="…"> term on that rate axis (0 p, 1 q, 2 r).
     bool damps(int rate_axis) const;
     // Adds each present coefficient to out[i].
-    void add_to(const CoefficientInputs& in, const CoefficientTables& tables, TableHint* hints, double out[6]) const;
+    void add_to(const CoefficientInputs& in, const CoefficientTables& tables, TableHint* hints, double out[6]) const
+    {
+        for (int k = 0; k < present_count; ++k) {
+            const int i = present_index[k];
+            out[i] += c[i].evaluate(in, tables, hints);
+        }
+    }
 };
 
 // Reads those of <drag> <side> <lift> <roll> <pitch> <yaw> under `node` whose bit (1 << index) is in
@@ -44,18 +56,41 @@ struct LocalFlow {
     AirAngles angles;
     double alpha = 0.0, beta = 0.0, qbar = 0.0, mach = 0.0;
 };
-LocalFlow local_flow(const FlightView& flight, const Vec3& r_bas);
+inline LocalFlow local_flow(const FlightView& flight, const Vec3& r_bas)
+{
+    LocalFlow f;
+    // Eq. 2.50: the air-relative velocity of the point; the air mass does not rotate with the body.
+    f.vel_bas = flight.vel_air_bas + flight.omg_rel_bas.cross(r_bas);
+    f.angles = air_angles(f.vel_bas);
+    f.alpha = angle_of_attack(f.angles);
+    f.beta = sideslip_angle(f.angles);
+    f.qbar = 0.5 * flight.air.density * f.angles.airspeed * f.angles.airspeed;
+    f.mach = f.angles.airspeed / flight.air.speed_of_sound;
+    return f;
+}
 
 // <ground_effect>: factors on lift and drag as tables of the height of the body reference point above
 // the ground (FlightView::height_agl). Without the element, or without one of its tables, a factor is 1.
 class GroundEffect {
 public:
     void read(const XmlNode& parent, BuildContext& ctx, std::uint32_t& next_hint);
-    void factors(double height_agl, TableHint* hints, double& lift, double& drag) const;
+    void factors(double height_agl, TableHint* hints, double& lift, double& drag) const
+    {
+        // Above the tables' last breakpoints (all of cruise) both are clamped: their end values.
+        if (height_agl >= flat_above_) {
+            lift = lift_far_;
+            drag = drag_far_;
+            return;
+        }
+        lift = lift_ ? (*lift_)(height_agl, hints[hint_]) : 1.0;
+        drag = drag_ ? (*drag_)(height_agl, hints[hint_ + 1]) : 1.0;
+    }
 
 private:
     std::optional<Table1D> lift_, drag_;
     std::uint32_t hint_ = 0; // lift's hint; drag's is the next
+    double flat_above_ = -std::numeric_limits<double>::infinity();
+    double lift_far_ = 1.0, drag_far_ = 1.0;
 };
 
 // <compressibility max_mach="0.9"/>: drag × 1/√(1 − M²), the Prandtl–Glauert factor, with M clamped
@@ -63,7 +98,13 @@ private:
 class Compressibility {
 public:
     void read(const XmlNode& parent);
-    double drag_factor(double mach) const;
+    double drag_factor(double mach) const
+    {
+        if (!on_)
+            return 1.0;
+        const double m = std::min(std::abs(mach), max_mach_);
+        return 1.0 / std::sqrt(1.0 - m * m);
+    }
 
 private:
     bool on_ = false;
@@ -72,7 +113,17 @@ private:
 
 // Eq. 2.53-2.60 for one surface at r_ac_bas: F_b = T(α, β)·q·S·[C_D, C_Y, C_L] and
 // M_O = q·S·ĉ·[C_l, C_m, C_n] + r_ac × F_b (moments about the body reference point O).
-ForceMoment surface_loads(const LocalFlow& flow, const Vec3& r_ac_bas, double area, double length, const double coef[6]);
+inline ForceMoment surface_loads(const LocalFlow& flow, const Vec3& r_ac_bas, double area, double length,
+                                 const double coef[6])
+{
+    ForceMoment fm;
+    const double q_s = flow.qbar * area;
+    // Eq. 2.53-2.55 along the aerodynamic axes, eq. 2.59 into body axes.
+    fm.for_bas = aero_to_body(flow.angles, q_s * Vec3(coef[c_drag], coef[c_side], coef[c_lift]));
+    // Eq. 2.56-2.58 about body axes at the aerodynamic centre, then the arm of the force (eq. 2.60).
+    fm.mom_bas = q_s * length * Vec3(coef[c_roll], coef[c_pitch], coef[c_yaw]) + r_ac_bas.cross(fm.for_bas);
+    return fm;
+}
 
 // The inputs of a surface's coefficients at its local flow (rates left for the caller).
 inline CoefficientInputs coefficient_inputs(const LocalFlow& flow, const FlightView& flight)

@@ -54,7 +54,11 @@ public:
         for (const auto* c : {&force_[0], &force_[1], &force_[2], &moment_[0], &moment_[1], &moment_[2]}) {
             need_alpha_ = need_alpha_ || c->uses(CoefficientVariable::Kind::alpha);
             need_beta_ = need_beta_ || c->uses(CoefficientVariable::Kind::beta);
+            for (const auto& t : c->terms)
+                need_rates_ = need_rates_ || t.kind == CoefficientTerm::Kind::damping;
         }
+        for (int i = 0; i < 3; ++i)
+            has_moment_ = has_moment_ || !moment_[i].empty();
         const std::string prefix = "aero/" + name() + "/";
         for (int i = 0; i < 3; ++i) {
             out_force_[i] = ctx.add_output(node, prefix + "force-" + "xyz"[i], dim::force,
@@ -75,10 +79,12 @@ public:
             in.alpha = angle_of_attack(angles);
         if (need_beta_)
             in.beta = sideslip_angle(angles);
-        const double two_v = 2.0 * std::max(angles.airspeed, min_airspeed_);
-        in.rate_hat[0] = flight.omg_rel_bas.x() * span_ / two_v;
-        in.rate_hat[1] = flight.omg_rel_bas.y() * chord_ / two_v;
-        in.rate_hat[2] = flight.omg_rel_bas.z() * span_ / two_v;
+        if (need_rates_) {
+            const double two_v = 2.0 * std::max(angles.airspeed, min_airspeed_);
+            in.rate_hat[0] = flight.omg_rel_bas.x() * span_ / two_v;
+            in.rate_hat[1] = flight.omg_rel_bas.y() * chord_ / two_v;
+            in.rate_hat[2] = flight.omg_rel_bas.z() * span_ / two_v;
+        }
 
         Vec3 c_force;
         for (int i = 0; i < 3; ++i)
@@ -87,12 +93,13 @@ public:
         // Eq. 2.59: drag, side force and lift act along the aerodynamic axes.
         const Vec3 for_bas = wind_axes_ ? aero_to_body(angles, for_coef) : for_coef;
 
-        Vec3 mom_bas;
-        const double lengths[3] = {span_, chord_, span_};
-        for (int i = 0; i < 3; ++i)
-            mom_bas[i] = moment_[i].empty() ? 0.0 : qbar * area_ * lengths[i] * moment_[i].evaluate(in, tables_, io.hints);
         // Eq. 2.60: the force acting at the reference point adds its arm about the body origin.
-        mom_bas += ref_bas_.cross(for_bas);
+        Vec3 mom_bas = ref_bas_.cross(for_bas);
+        if (has_moment_) {
+            const double lengths[3] = {span_, chord_, span_};
+            for (int i = 0; i < 3; ++i)
+                mom_bas[i] += moment_[i].empty() ? 0.0 : qbar * area_ * lengths[i] * moment_[i].evaluate(in, tables_, io.hints);
+        }
 
         out.for_bas = for_bas;
         out.mom_bas = mom_bas;
@@ -106,7 +113,7 @@ private:
     bool wind_axes_ = true;
     double area_ = 0.0, span_ = 0.0, chord_ = 0.0, min_airspeed_ = 0.1;
     Vec3 ref_bas_ = Vec3::Zero();
-    bool need_alpha_ = false, need_beta_ = false;
+    bool need_alpha_ = false, need_beta_ = false, need_rates_ = false, has_moment_ = false;
     CoefficientTables tables_;
     Coefficient force_[3];
     Coefficient moment_[3];

@@ -31,8 +31,8 @@ inline AirAngles air_angles(const Vec3& vel_air_bas)
     return a;
 }
 
-inline double angle_of_attack(const AirAngles& a) { return std::atan2(a.sin_alpha, a.cos_alpha); }
-inline double sideslip_angle(const AirAngles& a) { return std::atan2(a.sin_beta, a.cos_beta); }
+inline double angle_of_attack(const AirAngles& a) { return fast_atan2(a.sin_alpha, a.cos_alpha); }
+inline double sideslip_angle(const AirAngles& a) { return fast_atan2(a.sin_beta, a.cos_beta); }
 
 // Eq. 2.47 applied to a vector in aerodynamic axes (x aft along the air velocity, z up): body axes.
 inline Vec3 aero_to_body(const AirAngles& a, const Vec3& v_aero)

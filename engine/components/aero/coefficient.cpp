@@ -62,7 +62,7 @@ const char* default_inverse_unit(const Dimension& d)
 
 } // namespace
 
-double Coefficient::evaluate(const CoefficientInputs& in, const CoefficientTables& tables, TableHint* hints) const
+double Coefficient::sum_terms(const CoefficientInputs& in, const CoefficientTables& tables, TableHint* hints) const
 {
     double sum = 0.0;
     for (const auto& t : terms) {
@@ -161,6 +161,11 @@ Coefficient read_coefficient(const XmlNode& node, BuildContext& ctx, Coefficient
     }
     if (c.terms.empty())
         node.fail("empty coefficient: give at least one <constant>, <damping>, <derivative> or <table>");
+    c.constant_only = true;
+    for (const auto& t : c.terms) {
+        c.constant_only = c.constant_only && t.kind == CoefficientTerm::Kind::constant;
+        c.constant_sum += t.gain; // the order sum_terms adds them in
+    }
     return c;
 }
 

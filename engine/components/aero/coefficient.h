@@ -25,13 +25,10 @@ struct CoefficientVariable {
     SignalId signal = 0;
     double value(const CoefficientInputs& in) const
     {
-        switch (kind) {
-        case Kind::alpha: return in.alpha;
-        case Kind::beta: return in.beta;
-        case Kind::mach: return in.mach;
-        case Kind::signal: return in.signals[signal];
-        }
-        return 0.0;
+        // One branch and an offset load rather than a four-way switch (kinds in the order of `local`).
+        static constexpr double CoefficientInputs::* local[3] = {&CoefficientInputs::alpha, &CoefficientInputs::beta,
+                                                                 &CoefficientInputs::mach};
+        return kind == Kind::signal ? in.signals[signal] : in.*local[static_cast<int>(kind)];
     }
 };
 
@@ -57,9 +54,19 @@ public:
 
 struct Coefficient {
     std::vector<CoefficientTerm> terms;
+    // Set by read_coefficient: all terms constant (a drag constant), their sum taken once at load.
+    bool constant_only = false;
+    double constant_sum = 0.0;
+
     bool empty() const { return terms.empty(); }
-    double evaluate(const CoefficientInputs& in, const CoefficientTables& tables, TableHint* hints) const;
+    double evaluate(const CoefficientInputs& in, const CoefficientTables& tables, TableHint* hints) const
+    {
+        return constant_only ? constant_sum : sum_terms(in, tables, hints);
+    }
     bool uses(CoefficientVariable::Kind kind) const;
+
+private:
+    double sum_terms(const CoefficientInputs& in, const CoefficientTables& tables, TableHint* hints) const;
 };
 
 // Reads the terms of one coefficient element (<drag>, <roll>, …) into `out`; hints are reserved in `ctx`

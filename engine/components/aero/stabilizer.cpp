@@ -75,7 +75,9 @@ public:
             // Eq. 2.61 (erratum): ε grows with the wing's angle of attack, taken at the body reference point.
             const AirAngles wing = air_angles(flight.vel_air_bas);
             downwash = downwash_gradient_ * angle_of_attack(wing);
-            in.alpha = std::remainder(flow.alpha + incidence_ - downwash, 2.0 * std::numbers::pi);
+            const double alpha_h = flow.alpha + incidence_ - downwash;
+            // remainder(a, 2π) is a itself within ±π: call it only to wrap.
+            in.alpha = std::abs(alpha_h) <= std::numbers::pi ? alpha_h : std::remainder(alpha_h, 2.0 * std::numbers::pi);
             // The force is still turned by the α, β of V_AC (eq. 2.59): incidence and downwash change the
             // angle the tables see, not the air's direction, so lift stays normal to the air at any angle.
         }

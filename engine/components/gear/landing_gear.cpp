@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <numbers>
 #include <optional>
 
@@ -95,6 +96,8 @@ public:
                                "dimensionless (−1 … 1 of 'max'); it is " + describe(d));
         }
 
+        reach_ = std::max(attachment_bas_.norm(), unloaded_bas_.norm());
+
         const std::string prefix = "gear/" + name() + "/";
         ctx.add_states({{prefix + "deflection-rolling", dim::length}, {prefix + "deflection-lateral", dim::length}});
         ctx.require_local_frame();
@@ -116,18 +119,19 @@ public:
     void evaluate(const FlightView& flight, const ComponentIo& io, ForceMoment& out) const override
     {
         const Vec3& up_bas = flight.ground_up_bas;
-        const StrutContact contact = strut_contact(attachment_bas_, unloaded_bas_, up_bas, flight.ground_distance);
-        const Vec3 vel_contact_bas = flight.vel_bas + flight.omg_rel_bas.cross(contact.r_contact_bas);
-        const double compression_rate = contact.touching ? -up_bas.dot(vel_contact_bas) : 0.0;
-        // Eq. 2.208 with the erratum: a tyre pushes, it never pulls.
-        const double normal_force =
-            contact.touching ? std::max(0.0, stiffness_ * contact.compression + damping_ * compression_rate) : 0.0;
-
-        double steer = 0.0;
-        if (steer_) {
-            const double s = flight.signals[*steer_];
-            steer = steer_is_angle_ ? std::clamp(s, -max_steer_, max_steer_) : std::clamp(s, -1.0, 1.0) * max_steer_;
+        const double steer = steer_angle(flight.signals);
+        // Higher above the ground than the strut reaches from O, the tyre cannot touch it.
+        const bool clear = flight.ground_distance > reach_;
+        const StrutContact contact =
+            clear ? StrutContact{} : strut_contact(attachment_bas_, unloaded_bas_, up_bas, flight.ground_distance);
+        if (!contact.touching) {
+            airborne(io, steer, out);
+            return;
         }
+        const Vec3 vel_contact_bas = flight.vel_bas + flight.omg_rel_bas.cross(contact.r_contact_bas);
+        const double compression_rate = -up_bas.dot(vel_contact_bas);
+        // Eq. 2.208 with the erratum: a tyre pushes, it never pulls.
+        const double normal_force = std::max(0.0, stiffness_ * contact.compression + damping_ * compression_rate);
         // Contact axes: the wheel's heading (body x turned by the steering about body z) laid into the
         // ground plane, and the lateral axis to its right.
         const Vec3 heading_bas(std::cos(steer), std::sin(steer), 0.0);
@@ -137,10 +141,8 @@ public:
         const Vec3 lateral_bas = rolling_bas.cross(up_bas);
 
         TyreFrictionInput in;
-        if (contact.touching) {
-            const Vec3 slip_bas = vel_contact_bas - vel_contact_bas.dot(up_bas) * up_bas;
-            in.slip_velocity = Vec2(slip_bas.dot(rolling_bas), slip_bas.dot(lateral_bas));
-        }
+        const Vec3 slip_bas = vel_contact_bas - vel_contact_bas.dot(up_bas) * up_bas;
+        in.slip_velocity = Vec2(slip_bas.dot(rolling_bas), slip_bas.dot(lateral_bas));
         in.deflection = Vec2(io.x[0], io.x[1]);
         in.normal_force = normal_force;
         const Surface& surface = flight.ground->surface;
@@ -167,13 +169,35 @@ public:
         sig[out_compression_rate_] = compression_rate;
         for (int i = 0; i < 3; ++i)
             sig[out_friction_[i]] = friction_bas[i];
-        sig[out_on_ground_] = contact.touching ? 1.0 : 0.0;
+        sig[out_on_ground_] = 1.0;
         sig[out_slip_] = friction.slip_speed;
         sig[out_rolling_] = in.slip_velocity.x();
         sig[out_steer_] = steer;
     }
 
 private:
+    double steer_angle(const double* signals) const
+    {
+        if (!steer_)
+            return 0.0;
+        const double s = signals[*steer_];
+        return steer_is_angle_ ? std::clamp(s, -max_steer_, max_steer_) : std::clamp(s, -1.0, 1.0) * max_steer_;
+    }
+
+    // Off the ground there is no normal force, so every friction limit is zero: F = 0 and the bristle
+    // relaxes, δ̇ = −k_t·δ/c_t, which is what tyre_friction gives with F_N = 0.
+    void airborne(const ComponentIo& io, double steer, ForceMoment& out) const
+    {
+        io.xdot[0] = -(friction_stiffness_ * io.x[0]) / friction_damping_;
+        io.xdot[1] = -(friction_stiffness_ * io.x[1]) / friction_damping_;
+        out = ForceMoment{};
+        double* sig = io.signals;
+        for (SignalId id : {out_normal_, out_compression_, out_compression_rate_, out_friction_[0], out_friction_[1],
+                            out_friction_[2], out_on_ground_, out_slip_, out_rolling_})
+            sig[id] = 0.0;
+        sig[out_steer_] = steer;
+    }
+
     Vec3 attachment_bas_ = Vec3::Zero(), unloaded_bas_ = Vec3::Zero();
     double stiffness_ = 0.0, damping_ = 0.0;
     double friction_stiffness_ = 0.0, friction_damping_ = 0.0;
@@ -182,6 +206,7 @@ private:
     std::optional<SignalId> brake_, steer_;
     bool steer_is_angle_ = false, caster_ = false;
     double max_steer_ = 0.0;
+    double reach_ = 0.0; // the farthest point of the strut from O [m]
     SignalId out_normal_ = 0, out_compression_ = 0, out_compression_rate_ = 0, out_friction_[3] = {};
     SignalId out_on_ground_ = 0, out_slip_ = 0, out_rolling_ = 0, out_steer_ = 0;
 };

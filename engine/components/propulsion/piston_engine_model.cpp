@@ -65,9 +65,11 @@ EnginePoint evaluate_engine(const PistonEngineModel& m, const EngineInputs& in, 
     // Eq. 2.216: combustion power, none below b/a ≈ 256 rpm.
     out.static_power = m.static_scale * m.max_power * out.map *
                        std::max(PistonEngineModel::static_slope * rpm - PistonEngineModel::static_offset, 0.0);
-    if (m.temperature_exponent != 0.0)
-        out.static_power *= std::pow(PistonEngineModel::sea_level_temperature / std::max(in.temperature, 1.0),
-                                     m.temperature_exponent);
+    if (m.temperature_exponent != 0.0) {
+        const double ratio = PistonEngineModel::sea_level_temperature / std::max(in.temperature, 1.0);
+        // pow(x, 1) is x exactly; skip the libm call for the common exponent.
+        out.static_power *= m.temperature_exponent == 1.0 ? ratio : std::pow(ratio, m.temperature_exponent);
+    }
     out.friction_power = m.max_power * m.friction * rpm * rpm / m.max_rpm; // eq. 2.217
     out.power = out.static_power * out.power_factor - out.friction_power; // eq. 2.218
     out.fuel_flow = out.power_factor > 0.0 ? m.sfc * std::max(out.power, 0.0) : 0.0;
