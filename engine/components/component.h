@@ -70,8 +70,9 @@ struct ForceMoment {
     Vec3 mom_bas = Vec3::Zero(); // [N·m] about the body reference point
 };
 
-// Which total a component's force adds to (each total is a signal family, e.g. aero/force-x).
-enum class ForceGroup { aerodynamic, other };
+// Which total a component's force adds to (each total is a signal family, e.g. aero/force-x); `none`
+// for components that make no force at all (control laws, mass items), whose ForceMoment is not read.
+enum class ForceGroup { aerodynamic, other, none };
 
 class Component {
 public:

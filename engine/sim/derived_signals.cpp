@@ -34,8 +34,9 @@ DerivedInputs derived_inputs(const Environment& env, const double* x, TableHint*
     in.r_ecef = Eigen::Map<const Vec3>(x + rigid::pos);
     in.ecef2bas = quat_to_dcm(Eigen::Map<const Quat>(x + rigid::att));
     in.vel_bas = Eigen::Map<const Vec3>(x + rigid::vel);
-    in.geo = ecef_to_geodetic(env.planet, in.r_ecef);
-    in.ecef2ned = ecef2ned(in.geo.lat, in.geo.lon);
+    const GeodeticFrame frame = geodetic_frame(env.planet, in.r_ecef);
+    in.geo = frame.geo;
+    in.ecef2ned = frame.ecef2ned;
     in.wind_ned = env.wind.calm() ? Vec3::Zero() : env.wind.wind_ned(in.geo.h, wind_hints);
     return in;
 }

@@ -231,8 +231,10 @@ void Simulation::evaluate(const double* x, double* xdot, double t)
     // Only the wind and the ground need the local NED axes; otherwise the height is all a stage needs.
     const bool windy = !env_.wind.calm();
     const bool local = windy || vehicle_->needs_local_frame || vehicle_->derived_in_stage;
-    const Geodetic geo = local ? ecef_to_geodetic(planet, r_ecef) : Geodetic{0.0, 0.0, ecef_to_height(planet, r_ecef)};
-    const Mat3 ned2ecef = local ? Mat3(ecef2ned(geo.lat, geo.lon).transpose()) : Mat3::Identity();
+    const GeodeticFrame frame =
+        local ? geodetic_frame(planet, r_ecef) : GeodeticFrame{Geodetic{0.0, 0.0, ecef_to_height(planet, r_ecef)}};
+    const Geodetic& geo = frame.geo;
+    const Mat3 ned2ecef = frame.ecef2ned.transpose();
     const AirState air = env_.atmosphere.at_geometric_height(geo.h);
 
     const Vec3 omg_earth_ecef(0.0, 0.0, planet.omega);
@@ -289,16 +291,21 @@ void Simulation::evaluate(const double* x, double* xdot, double t)
     if (vehicle_->derived_in_stage) {
         // What the components read, from what this evaluation has computed already: the values are those
         // derived_inputs() would give from the state.
-        const DerivedInputs in{r_ecef, ecef2bas, vel_bas, geo, ned2ecef.transpose(), wind_ned};
+        const DerivedInputs in{r_ecef, ecef2bas, vel_bas, geo, frame.ecef2ned, wind_ned};
         write_derived_signals(cs, env_, in, vehicle_->derived_stage_groups, sig);
     }
 
     // Forces and moments about O from every component (eq. 2.3-2.4).
     Vec3 for_bas = Vec3::Zero(), mom_bas = Vec3::Zero();
     Vec3 aero_for_bas = Vec3::Zero(), aero_mom_bas = Vec3::Zero();
+    ForceMoment unused; // what components that make no force are handed
     for (const auto& c : vehicle_->components) {
         ComponentIo io{x + rigid::count + c->state_offset, xdot + rigid::count + c->state_offset,
                        hints_.data() + c->hint_offset, z_.data() + c->discrete_offset, sig};
+        if (c->group() == ForceGroup::none) {
+            c->evaluate(view, io, unused);
+            continue;
+        }
         ForceMoment fm;
         c->evaluate(view, io, fm);
         for_bas += fm.for_bas;

@@ -8,7 +8,7 @@ namespace {
 class ControlChannel final : public Component {
 public:
     ControlChannel(const XmlNode& node, BuildContext& ctx)
-        : Component("control_channel", node.attribute("name").value_or("control_channel"), ForceGroup::other),
+        : Component("control_channel", node.attribute("name").value_or("control_channel"), ForceGroup::none),
           map_({0.0}, {0.0})
     {
         const std::string input_name = node.required_attribute("input");

@@ -86,7 +86,7 @@ private:
 // The base of every control-system component: no force, one output.
 class FcsComponent : public Component {
 protected:
-    explicit FcsComponent(const FcsReader& r) : Component(r.kind(), r.name(), ForceGroup::other), out_(r.output()) {}
+    explicit FcsComponent(const FcsReader& r) : Component(r.kind(), r.name(), ForceGroup::none), out_(r.output()) {}
     SignalId out_;
 };
 

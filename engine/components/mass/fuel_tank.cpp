@@ -43,7 +43,7 @@ std::vector<std::string> split_words(const std::string& text)
 class FuelTank final : public Component {
 public:
     FuelTank(const XmlNode& node, BuildContext& ctx)
-        : Component("fuel_tank", node.attribute("name").value_or("fuel_tank"), ForceGroup::other)
+        : Component("fuel_tank", node.attribute("name").value_or("fuel_tank"), ForceGroup::none)
     {
         const auto parts = node.children("compartment");
         if (parts.empty()) {

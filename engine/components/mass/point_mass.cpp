@@ -10,7 +10,7 @@ namespace {
 class PointMass final : public Component {
 public:
     PointMass(const XmlNode& node, BuildContext& ctx)
-        : Component("point_mass", node.attribute("name").value_or("point_mass"), ForceGroup::other)
+        : Component("point_mass", node.attribute("name").value_or("point_mass"), ForceGroup::none)
     {
         location_bas_ = node.required_child("location").vector3(dim::length);
         const auto signal = node.attribute("mass");
