@@ -13,6 +13,11 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(KESTREL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(KESTREL_BUILD_TESTS "Build the test suite" ON)
 option(KESTREL_FUZZ "Build the libFuzzer target of the loaders (needs clang)" OFF)
+option(KESTREL_TSAN "Build with ThreadSanitizer" OFF)
+# ThreadSanitizer's runtime cannot share a process with AddressSanitizer's.
+if(KESTREL_TSAN AND (KESTREL_SANITIZE OR KESTREL_FUZZ))
+  message(FATAL_ERROR "KESTREL_TSAN cannot be combined with KESTREL_SANITIZE or KESTREL_FUZZ (both use AddressSanitizer)")
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # GCC 12 reports a false -Wrestrict inside libstdc++ for "literal" + std::string at -O3
@@ -28,6 +33,10 @@ endif()
 if(KESTREL_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(KESTREL_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -10,7 +10,11 @@ target_compile_definitions(kestrel_tests PRIVATE
   KESTREL_DEFAULT_REFERENCE_DIR="${KESTREL_DEFAULT_REFERENCE_DIR}"
   KESTREL_CLI="$<TARGET_FILE:kestrel>")
 add_dependencies(kestrel_tests kestrel)
-catch_discover_tests(kestrel_tests PROPERTIES SKIP_REGULAR_EXPRESSION "KESTREL-SKIP")
+# Discovery runs the tests binary at build time; a ThreadSanitizer binary may need ASLR off to start
+# (tools/test handles that), and tools/test runs its thread tests directly rather than through ctest.
+if(NOT KESTREL_TSAN)
+  catch_discover_tests(kestrel_tests PROPERTIES SKIP_REGULAR_EXPRESSION "KESTREL-SKIP")
+endif()
 
 # End to end: each NASA check case through the command line, against sims 04 and 06.
 set(KESTREL_NASA_TITLES

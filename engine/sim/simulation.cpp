@@ -25,6 +25,9 @@ Simulation::Simulation(std::shared_ptr<const Vehicle> vehicle, Environment envir
     for (SignalId id = 0; id < vehicle_->signals.size(); ++id)
         if (vehicle_->signals.info(id).access == SignalAccess::input)
             inputs_.push_back(id);
+    for (const auto& c : vehicle_->components)
+        slots_.push_back({c.get(), static_cast<std::uint32_t>(rigid::count + c->state_offset), c->discrete_offset, hints_.data() + c->hint_offset,
+                          c->group()});
 }
 
 std::string Simulation::state_name(std::size_t i) const
@@ -234,7 +237,7 @@ void Simulation::evaluate(const double* x, double* xdot, double t)
     const GeodeticFrame frame =
         local ? geodetic_frame(planet, r_ecef) : GeodeticFrame{Geodetic{0.0, 0.0, ecef_to_height(planet, r_ecef)}};
     const Geodetic& geo = frame.geo;
-    const Mat3 ned2ecef = frame.ecef2ned.transpose();
+    const auto ned2ecef = frame.ecef2ned.transpose(); // an expression: no copy unless used
     const AirState air = env_.atmosphere.at_geometric_height(geo.h);
 
     const Vec3 omg_earth_ecef(0.0, 0.0, planet.omega);
@@ -299,18 +302,18 @@ void Simulation::evaluate(const double* x, double* xdot, double t)
     Vec3 for_bas = Vec3::Zero(), mom_bas = Vec3::Zero();
     Vec3 aero_for_bas = Vec3::Zero(), aero_mom_bas = Vec3::Zero();
     ForceMoment unused; // what components that make no force are handed
-    for (const auto& c : vehicle_->components) {
-        ComponentIo io{x + rigid::count + c->state_offset, xdot + rigid::count + c->state_offset,
-                       hints_.data() + c->hint_offset, z_.data() + c->discrete_offset, sig};
-        if (c->group() == ForceGroup::none) {
-            c->evaluate(view, io, unused);
+    const double* z = z_.data();
+    for (const Slot& c : slots_) {
+        const ComponentIo io{x + c.state_offset, xdot + c.state_offset, c.hints, z + c.discrete_offset, sig};
+        if (c.group == ForceGroup::none) {
+            c.component->evaluate(view, io, unused);
             continue;
         }
         ForceMoment fm;
-        c->evaluate(view, io, fm);
+        c.component->evaluate(view, io, fm);
         for_bas += fm.for_bas;
         mom_bas += fm.mom_bas;
-        if (c->group() == ForceGroup::aerodynamic) {
+        if (c.group == ForceGroup::aerodynamic) {
             aero_for_bas += fm.for_bas;
             aero_mom_bas += fm.mom_bas;
         }

@@ -106,6 +106,15 @@ private:
     std::vector<double> signals_;
     std::vector<TableHint> hints_; // components' first, then the wind's three
     std::vector<SignalId> inputs_;
+    // The components as the stage loop walks them: one flat array, read in order, no pointer chasing.
+    struct Slot {
+        const Component* component;
+        std::uint32_t state_offset;    // into the component part of the state vector
+        std::uint32_t discrete_offset; // into z
+        TableHint* hints;              // its own, in hints_ (which never moves)
+        ForceGroup group;
+    };
+    std::vector<Slot> slots_;
     Vec3 ground_anchor_ecef_ = Vec3::Zero(); // a point of sloped ground
     Vec3 ground_up_ecef_ = Vec3::Zero();     // its upward normal
     bool k1_valid_ = false;

@@ -55,6 +55,19 @@ LoadedTable read_table(const XmlNode& table,
         points.push_back(std::move(p));
     }
 
+    // Before the values are split or reserved: a few hundred kilobytes of breakpoints can declare
+    // billions of values (and a reserve that large is a std::bad_alloc, not a LoadError).
+    std::size_t declared = 1;
+    std::string shape;
+    for (const auto& p : points)
+        shape += (shape.empty() ? "" : " x ") + std::to_string(p.size());
+    for (const auto& p : points) {
+        if (p.size() > max_table_values / declared)
+            table.fail("a table of " + shape + " breakpoints has more values than the limit of " +
+                       std::to_string(max_table_values) + " per table");
+        declared *= p.size();
+    }
+
     const XmlNode values = table.required_child("values");
     const Unit u = values.unit(value_dimension, value_default_unit);
     const std::size_t columns = points.back().size();

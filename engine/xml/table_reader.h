@@ -5,6 +5,7 @@
 #include "math/table.h"
 #include "xml/document.h"
 
+#include <cstddef>
 #include <functional>
 #include <string>
 #include <variant>
@@ -21,6 +22,10 @@ struct LoadedTable {
     std::vector<TableAxisSpec> axes;
     std::variant<Table1D, Table2D, Table3D> table;
 };
+
+// At most this many values in one table (2^24, 128 MiB as doubles): the declared size is checked
+// before anything is reserved for it, so a small file cannot ask for gigabytes.
+inline constexpr std::size_t max_table_values = std::size_t{1} << 24;
 
 // `axis_dimension` tells the dimension of the quantity an axis is "of" (it fails at the node for an
 // unknown one); `value_dimension` is that of the values.
