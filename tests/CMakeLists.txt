@@ -10,10 +10,20 @@ target_compile_definitions(kestrel_tests PRIVATE
   KESTREL_DEFAULT_REFERENCE_DIR="${KESTREL_DEFAULT_REFERENCE_DIR}"
   KESTREL_CLI="$<TARGET_FILE:kestrel>")
 add_dependencies(kestrel_tests kestrel)
+# A semicolon in a test name splits it in two for ctest, and each half would pass without running:
+# discovery fails on a name that matches no test.
+if(KESTREL_TSAN)
+  # The thread tests alone, for the ThreadSanitizer pass of tools/test: a much smaller build.
+  add_executable(kestrel_thread_tests ${CMAKE_CURRENT_SOURCE_DIR}/unit/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/unit/threads_test.cpp)
+  target_link_libraries(kestrel_thread_tests PRIVATE kestrel_engine Catch2::Catch2 Threads::Threads)
+  target_compile_definitions(kestrel_thread_tests PRIVATE
+    KESTREL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    KESTREL_DEFAULT_REFERENCE_DIR="${KESTREL_DEFAULT_REFERENCE_DIR}")
+endif()
 # Discovery runs the tests binary at build time; a ThreadSanitizer binary may need ASLR off to start
 # (tools/test handles that), and tools/test runs its thread tests directly rather than through ctest.
 if(NOT KESTREL_TSAN)
-  catch_discover_tests(kestrel_tests PROPERTIES SKIP_REGULAR_EXPRESSION "KESTREL-SKIP")
+  catch_discover_tests(kestrel_tests EXTRA_ARGS -w NoTests PROPERTIES SKIP_REGULAR_EXPRESSION "KESTREL-SKIP")
 endif()
 
 # End to end: each NASA check case through the command line, against sims 04 and 06.

@@ -76,6 +76,16 @@ XmlDocument::XmlDocument(const std::filesystem::path& path) : path_(path), file_
     if (!in.good() && !in.eof())
         throw LoadError(file_, 0, "", "cannot read file");
     const std::string content = buffer.str();
+    std::size_t tags = 0;
+    for (std::size_t i = 0; i < content.size(); ++i) {
+        if (content[i] == '<' && ++tags > max_xml_tags) {
+            const auto line = 1 + std::count(content.begin(), content.begin() + static_cast<std::ptrdiff_t>(i), '\n');
+            throw LoadError(file_, static_cast<int>(line), "",
+                            "more than " + std::to_string(max_xml_tags) +
+                                " tags in one file (the limit, which bounds the memory a file can take); "
+                                "large data belongs in the text of a <table>");
+        }
+    }
     if (doc_.Parse(content.data(), content.size()) != tinyxml2::XML_SUCCESS)
         throw LoadError(file_, std::max(1, doc_.ErrorLineNum()), "",
                         std::string("malformed XML: ") + tinyxml2::XMLDocument::ErrorIDToName(doc_.ErrorID()));

@@ -24,6 +24,9 @@ class XmlNode;
 
 // Limits that keep a hostile or mistaken file from costing unbounded time or memory.
 inline constexpr std::uintmax_t max_xml_file_bytes = 64u * 1024u * 1024u;
+// Markup is what costs memory (about 300 bytes per element in the parsed tree and the reader's checks),
+// so its amount is bounded too: at most this many '<' in a file. The C172 has under a thousand.
+inline constexpr std::size_t max_xml_tags = std::size_t{1} << 20;
 
 class XmlDocument {
 public:

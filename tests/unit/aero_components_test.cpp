@@ -146,7 +146,7 @@ TEST_CASE("the fin is a lifting surface whose lift is the side force: v > 0 push
     CHECK(c172_figures().cn_beta > 0.05);
 }
 
-TEST_CASE("surfaces above the centre of mass give a dihedral effect (Cl_beta < 0); below it the sign flips", "[aero]")
+TEST_CASE("surfaces above the centre of mass give a dihedral effect (Cl_beta < 0), and below it the sign flips", "[aero]")
 {
     CHECK(c172_figures().cl_beta < 0.0);
     auto cl_beta = [](const std::string& text) {

@@ -151,7 +151,7 @@ TEST_CASE("a PID's reset zeroes its integral while the reset signal exceeds 0.5"
     CHECK(rig.get("fcs/c") == Approx(0.2).margin(1e-12));
 }
 
-TEST_CASE("a PID's filtered derivative of a step is kd/Tf e^(-t/Tf); on the measurement it ignores set-point steps",
+TEST_CASE("a PID's filtered derivative of a step is kd/Tf e^(-t/Tf), and on the measurement it ignores set-point steps",
           "[fcs][pid]")
 {
     Rig rig("<pid name=\"d\"><input>test/u</input><kd>0.5</kd><derivative_filter>0.05</derivative_filter></pid>"
@@ -218,7 +218,7 @@ TEST_CASE("a switch picks <then> while its condition holds, for every test, and 
     }
 }
 
-TEST_CASE("a deadband is zero inside +-width/2 and continuous outside; limiter, gain, sum, product and table are exact",
+TEST_CASE("a deadband is zero inside +-width/2 and continuous outside, and limiter, gain, sum, product and table are exact",
           "[fcs]")
 {
     Rig rig("<deadband name=\"db\"><input>test/u</input><width>0.2</width></deadband>"

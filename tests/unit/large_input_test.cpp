@@ -232,3 +232,29 @@ TEST_CASE("a table whose breakpoints declare more values than the limit fails be
         CHECK_THAT(load_error(at).message(), Catch::StartsWith("expected 4096 rows of values"));
     }
 }
+
+TEST_CASE("a 48 MB file of tiny elements is refused at the tag limit, without building its tree", "[large-input]")
+{
+    // Dense markup is what costs memory: 12 million <a/> would take gigabytes once parsed.
+    test::TempDir dir("large-input");
+    const auto file = dir.path / "tags.xml";
+    {
+        std::ofstream out(file, std::ios::binary);
+        out << "<?xml version=\"1.0\"?>\n<aircraft name=\"tags\">\n  <description>\n";
+        for (int i = 0; i < 120000; ++i) {
+            for (int j = 0; j < 100; ++j)
+                out << "<a/>";
+            out << '\n';
+        }
+        out << "  </description>\n</aircraft>\n";
+    }
+    REQUIRE(fs::file_size(file) > 45'000'000);
+    LoadError error("", 0, "", "");
+    const Cost cost = measure([&] { error = load_error(file); });
+    CHECK(error.file() == file.string());
+    CHECK_THAT(error.message(), Catch::Contains("more than 1048576 tags in one file"));
+    // The 1048577th '<' is on line 3 + 1048576 / 100 (100 per line after the three opening tags).
+    CHECK(error.line() == 4 + (max_xml_tags - 3) / 100);
+    CHECK(cost.seconds < max_seconds);
+    CHECK(cost.extra_kib < 256L * 1024L); // the file's text, read once
+}

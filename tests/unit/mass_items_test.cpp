@@ -69,7 +69,7 @@ TEST_CASE("a point mass set by an input signal moves the centre of mass from the
     CHECK(sim.signal(id(*v, "mass/pilot/mass")) == 0.0);
 }
 
-TEST_CASE("a fuel tank empties, stops at zero and says so; its mass leaves the aircraft entirely", "[mass][fuel]")
+TEST_CASE("a fuel tank empties, stops at zero and says so, and its mass leaves the aircraft entirely", "[mass][fuel]")
 {
     TempDir dir("mass-empty");
     const auto v = load(dir, aircraft_xml("    <signal name=\"propulsion/engine/fuel-flow\" unit=\"kg/s\" initial=\"0.3\"/>\n",
@@ -103,7 +103,7 @@ TEST_CASE("a fuel tank empties, stops at zero and says so; its mass leaves the a
     check_mass(sim.mass_model(), hand_sum({}));
 }
 
-TEST_CASE("compartments that feed one flow share it equally; when one runs dry the other takes all of it",
+TEST_CASE("compartments that feed one flow share it equally, and when one runs dry the other takes all of it",
           "[mass][fuel]")
 {
     TempDir dir("mass-share");
