@@ -99,7 +99,7 @@ Geodetic ecef_to_geodetic(const Planet& planet, const Eigen::Vector3d& r_ecef)
     return {lat, lon, h};
 }
 
-GeodeticFrame geodetic_frame(const Planet& planet, const Eigen::Vector3d& r_ecef)
+GeodeticFrame geodetic_frame(const Planet& planet, const Eigen::Vector3d& r_ecef, bool angles)
 {
     const double x = r_ecef.x(), y = r_ecef.y(), z = r_ecef.z();
     GeodeticFrame f;
@@ -112,8 +112,10 @@ GeodeticFrame geodetic_frame(const Planet& planet, const Eigen::Vector3d& r_ecef
     const double r = std::sqrt(x * x + y * y);
     f.sin_lon = r > 0.0 ? y / r : 0.0;
     f.cos_lon = r > 0.0 ? x / r : 1.0;
-    f.geo.lat = (lat_x != 0.0 || lat_y != 0.0) ? fast_atan2(lat_y, lat_x) : 0.0;
-    f.geo.lon = (x == 0.0 && y == 0.0) ? 0.0 : fast_atan2(y, x);
+    if (angles) {
+        f.geo.lat = (lat_x != 0.0 || lat_y != 0.0) ? fast_atan2(lat_y, lat_x) : 0.0;
+        f.geo.lon = (x == 0.0 && y == 0.0) ? 0.0 : fast_atan2(y, x);
+    }
     f.ecef2ned = ned_axes(f.sin_lat, f.cos_lat, f.sin_lon, f.cos_lon);
     return f;
 }

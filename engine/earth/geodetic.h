@@ -43,6 +43,8 @@ struct GeodeticFrame {
     double sin_lat = 0.0, cos_lat = 1.0, sin_lon = 0.0, cos_lon = 1.0;
     Eigen::Matrix3d ecef2ned = Eigen::Matrix3d::Identity();
 };
-GeodeticFrame geodetic_frame(const Planet& planet, const Eigen::Vector3d& r_ecef);
+// With `angles` false, lat and lon are left 0 (the axes and the height do not need them): two
+// arctangents fewer for a stage that reads neither.
+GeodeticFrame geodetic_frame(const Planet& planet, const Eigen::Vector3d& r_ecef, bool angles = true);
 
 } // namespace kestrel

@@ -234,8 +234,10 @@ void Simulation::evaluate(const double* x, double* xdot, double t)
     // Only the wind and the ground need the local NED axes; otherwise the height is all a stage needs.
     const bool windy = !env_.wind.calm();
     const bool local = windy || vehicle_->needs_local_frame || vehicle_->derived_in_stage;
-    const GeodeticFrame frame =
-        local ? geodetic_frame(planet, r_ecef) : GeodeticFrame{Geodetic{0.0, 0.0, ecef_to_height(planet, r_ecef)}};
+    // Latitude and longitude themselves only for components that read them (the axes do without).
+    const bool angles = (vehicle_->derived_stage_groups & derived::position) != 0;
+    const GeodeticFrame frame = local ? geodetic_frame(planet, r_ecef, angles)
+                                      : GeodeticFrame{Geodetic{0.0, 0.0, ecef_to_height(planet, r_ecef)}};
     const Geodetic& geo = frame.geo;
     const auto ned2ecef = frame.ecef2ned.transpose(); // an expression: no copy unless used
     const AirState air = env_.atmosphere.at_geometric_height(geo.h);

@@ -1,7 +1,9 @@
-// kestrel_step_probe CASE N: steps a bundled case N times. Run under valgrind --tool=callgrind with
-// N = 0 and N = 10000; the difference of the instruction counts over 10000 is the cost of one RK4 step
-// (instruction counts are steady on a noisy machine, where timings are not).
+// kestrel_step_probe CASE N: steps a bundled case N times; kestrel_step_probe csv N writes N values
+// (rows of 20) to a CSV file in the temporary folder. Run under valgrind --tool=callgrind with N = 0
+// and N = 2000; the difference of the instruction counts over 2000 is the cost of one RK4 step or
+// one value (instruction counts are steady on a noisy machine, where timings are not).
 #include "bench_cases.h"
+#include "script/csv_writer.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -10,8 +12,25 @@
 int main(int argc, char** argv)
 {
     if (argc != 3) {
-        std::fprintf(stderr, "usage: kestrel_step_probe sphere|c172 STEPS\n");
+        std::fprintf(stderr, "usage: kestrel_step_probe sphere|c172|csv N\n");
         return 2;
+    }
+    if (std::strcmp(argv[1], "csv") == 0) {
+        const auto path = std::filesystem::temp_directory_path() / "kestrel_step_probe.csv";
+        kestrel::CsvWriter w;
+        w.open(path, std::vector<std::string>(20, "column"));
+        const long n = std::atol(argv[2]);
+        double v = 1.0 / 3.0;
+        for (long i = 0; i < n; ++i) {
+            w.value(v);
+            v = v * 1.000001 + 0.37; // a different value each time, as a flight's are
+            if (i % 20 == 19)
+                w.end_row();
+        }
+        w.commit();
+        std::filesystem::remove(path);
+        std::printf("csv: %ld values\n", n);
+        return 0;
     }
     for (const auto& c : kestrel::bench::cases) {
         if (std::strcmp(c.name, argv[1]) != 0)
