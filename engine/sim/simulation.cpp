@@ -26,8 +26,12 @@ Simulation::Simulation(std::shared_ptr<const Vehicle> vehicle, Environment envir
         if (vehicle_->signals.info(id).access == SignalAccess::input)
             inputs_.push_back(id);
     for (const auto& c : vehicle_->components)
-        slots_.push_back({c.get(), static_cast<std::uint32_t>(rigid::count + c->state_offset), c->discrete_offset, hints_.data() + c->hint_offset,
-                          c->group()});
+        slots_.push_back({c.get(), static_cast<std::uint32_t>(rigid::count + c->state_offset), c->discrete_offset,
+                          hints_.data() + c->hint_offset, c->group()});
+    for (const Slot& slot : slots_)
+        if (slot.component->has_mass())
+            mass_slots_.push_back(&slot);
+    base_mass_ = mass_about_origin(vehicle_->mass);
 }
 
 std::string Simulation::state_name(std::size_t i) const
@@ -113,10 +117,9 @@ void Simulation::update_mass()
 {
     const CoreSignals& cs = vehicle_->core;
     if (vehicle_->variable_mass) {
-        MassSum sum = mass_about_origin(vehicle_->mass);
-        for (const auto& c : vehicle_->components)
-            if (c->has_mass())
-                c->add_mass(&x_[rigid::count + c->state_offset], signals_.data(), sum);
+        MassSum sum = base_mass_;
+        for (const Slot* c : mass_slots_)
+            c->component->add_mass(x_.data() + c->state_offset, signals_.data(), sum);
         mass_ = MassModel(sum);
     }
     signals_[cs.mass] = mass_.mass;

@@ -35,6 +35,11 @@ enum class SimStatus { ok, non_finite };
 class Simulation {
 public:
     Simulation(std::shared_ptr<const Vehicle> vehicle, Environment environment, double step);
+    // Its stage loop points into its own arrays: a move keeps them, a copy would not (snapshot() instead).
+    Simulation(const Simulation&) = delete;
+    Simulation& operator=(const Simulation&) = delete;
+    Simulation(Simulation&&) noexcept = default;
+    Simulation& operator=(Simulation&&) noexcept = default;
 
     // Puts the vehicle at its initial state at `start_time` and evaluates it there.
     void reset(const InitialConditions& ic, double start_time = 0.0);
@@ -115,6 +120,8 @@ private:
         ForceGroup group;
     };
     std::vector<Slot> slots_;
+    std::vector<const Slot*> mass_slots_; // the components that carry mass
+    MassSum base_mass_;                   // the rigid body's own, about O
     Vec3 ground_anchor_ecef_ = Vec3::Zero(); // a point of sloped ground
     Vec3 ground_up_ecef_ = Vec3::Zero();     // its upward normal
     bool k1_valid_ = false;
