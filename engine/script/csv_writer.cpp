@@ -1,7 +1,6 @@
 #include "script/csv_writer.h"
 
-#include <charconv>
-#include <cmath>
+#include <cerrno>
 #include <cstring>
 #include <stdexcept>
 #include <system_error>
@@ -74,17 +73,6 @@ void CsvWriter::create(const std::filesystem::path& final_path)
     end_ = buffer_.data() + buffer_.size();
     rows_ = 0;
     first_in_row_ = true;
-}
-
-char* CsvWriter::write_number(char* first, char* last, double v)
-{
-    if (!std::isfinite(v)) {
-        const char* text = std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
-        const auto n = std::strlen(text);
-        std::memcpy(first, text, n);
-        return first + n;
-    }
-    return std::to_chars(first, last, v).ptr;
 }
 
 void CsvWriter::flush()

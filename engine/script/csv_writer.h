@@ -1,7 +1,10 @@
-// Writes CSV rows with std::to_chars into a buffer: the shortest text that reads back to the same
-// double, no locale, no allocation per row. The file is written as NAME.partial.csv and renamed to
-// NAME.csv only when the run succeeds, so a failed run never leaves a file that looks complete.
+// Writes CSV rows into a buffer with format_double (io/number_format.h): the shortest text that reads
+// back to the same double, as std::to_chars writes it at under half the cost, no locale, no
+// allocation per row. The file is written as NAME.partial.csv and renamed to NAME.csv only when the
+// run succeeds, so a failed run never leaves a file that looks complete.
 #pragma once
+
+#include "io/number_format.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -31,7 +34,7 @@ public:
         if (!first_in_row_)
             *pos_++ = ',';
         first_in_row_ = false;
-        pos_ = write_number(pos_, end_, v);
+        pos_ = format_double(pos_, v);
     }
     void end_row()
     {
@@ -52,7 +55,8 @@ public:
 
 private:
     static constexpr std::ptrdiff_t max_value_chars = 40;
-    static char* write_number(char* first, char* last, double v);
+    // value() writes a comma, then format_double scribbles up to format_double_room bytes.
+    static_assert(max_value_chars >= 1 + format_double_room);
     void flush();
     void close();
     void create(const std::filesystem::path& final_path);

@@ -179,11 +179,15 @@ Scenario load_scenario(const std::filesystem::path& path, const Registry& regist
         d->accept_subtree();
 
     const auto aircraft = root.required_child("aircraft");
-    const std::filesystem::path aircraft_file =
-        std::filesystem::weakly_canonical(path.parent_path() / aircraft.required_attribute("file"));
-    if (!std::filesystem::exists(aircraft_file))
+    // The error_code forms: a name the file system refuses (too long, say) is bad input, not a crash.
+    std::error_code ec;
+    const std::filesystem::path named = path.parent_path() / aircraft.required_attribute("file");
+    const std::filesystem::path aircraft_file = std::filesystem::weakly_canonical(named, ec);
+    if (ec)
+        aircraft.fail("cannot resolve the aircraft file '" + named.string().substr(0, 200) + "': " + ec.message());
+    if (!std::filesystem::exists(aircraft_file, ec))
         aircraft.fail("aircraft file '" + aircraft_file.string() + "' does not exist (paths are relative to the script)");
-    if (!std::filesystem::is_regular_file(aircraft_file))
+    if (!std::filesystem::is_regular_file(aircraft_file, ec))
         aircraft.fail("aircraft file '" + aircraft_file.string() + "' is not a regular file");
     s.notes.push_back("aircraft: " + aircraft_file.string());
     s.vehicle = load_vehicle(aircraft_file, registry);

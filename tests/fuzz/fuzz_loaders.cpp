@@ -1,5 +1,8 @@
-// libFuzzer target for the aircraft and script loaders: any input must load or fail with a LoadError,
-// never crash, hang or trip a sanitizer. The first byte picks the loader; the rest is the file.
+// libFuzzer target for the aircraft, script and checkpoint loaders: any input must load or fail with a
+// LoadError, never crash, hang or trip a sanitizer. The first byte picks the loader (bit 1 set: a
+// checkpoint; else bit 0: a script or an aircraft); the rest is the file. A checkpoint's records are
+// fuzzed after a valid header for NASA case 1, so that the fingerprint does not stop them all.
+#include "script/checkpoint.h"
 #include "script/scenario.h"
 #include "sim/vehicle.h"
 #include "xml/error.h"
@@ -32,6 +35,24 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         });
         return d;
     }();
+    if (data[0] & 2) {
+        static const kestrel::Scenario scenario =
+            kestrel::load_scenario(std::filesystem::path(KESTREL_SOURCE_DIR) / "scripts/nasa/atmos_01.xml");
+        static const kestrel::Simulation sim(scenario.vehicle, scenario.environment, scenario.step);
+        const std::string script = scenario.file.string();
+        const auto path = dir / "input.kcp";
+        {
+            std::ofstream out(path, std::ios::binary | std::ios::trunc);
+            out << "kestrel-checkpoint 1 1\nscript " << script.size() << "\n" << script << "\ntime 1 0p+0\nfingerprint 1 "
+                << kestrel::scenario_fingerprint(scenario) << "\n";
+            out.write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
+        }
+        try {
+            (void)kestrel::read_checkpoint(path, scenario, sim);
+        } catch (const kestrel::LoadError&) {
+        }
+        return 0;
+    }
     const bool script = data[0] & 1;
     const auto path = dir / (script ? "scripts/nasa/input.xml" : "aircraft/input.xml");
     {

@@ -71,6 +71,7 @@ const BadInput k_cases[] = {
     {"end_not_whole_steps", "script.xml", "script.xml", 15, "is not a whole number of steps"},
     {"empty_file", "script.xml", "script.xml", 1, "malformed XML: XML_ERROR_EMPTY_DOCUMENT"},
     {"aircraft_path_is_folder", "script.xml", "script.xml", 4, "<aircraft>: aircraft file"},
+    {"aircraft_path_too_long", "script.xml", "script.xml", 4, "<aircraft>: cannot resolve the aircraft file"},
     {"body_force_in_wind_axes", "script.xml", "aircraft.xml", 30, "<z>: <z> belongs to axes=\"body\""},
     {"duplicate_component_name", "script.xml", "aircraft.xml", 46, "a component named 'body' already exists"},
     {"output_same_file_dot", "script.xml", "script.xml", 24, "two outputs write 'out.csv'"},
