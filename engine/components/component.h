@@ -96,6 +96,12 @@ public:
             z[i] = 0.0;
     }
 
+    // True when the component's outputs are a function only of the signals it read at load (through
+    // BuildContext::read_signal) and of its discrete states: it reads nothing of the FlightView and has
+    // no continuous state. Such a component fed only by inputs and other such components gives the same
+    // outputs at every RK4 stage of a step, so it is evaluated once per step (see step_constant).
+    virtual bool pure() const { return false; }
+
     // Writes the component's continuous states at the start of a run (zero unless overridden).
     virtual void initial_state(double* x) const
     {
@@ -111,6 +117,7 @@ public:
     std::uint32_t state_offset = 0, state_count = 0;
     std::uint32_t hint_offset = 0, hint_count = 0;
     std::uint32_t discrete_offset = 0, discrete_count = 0;
+    bool step_constant = false; // pure() and every signal it reads is constant over a step
 
 protected:
     Component(std::string kind, std::string name, ForceGroup group)

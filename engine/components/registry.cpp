@@ -25,6 +25,7 @@ SignalId BuildContext::read_signal(const XmlNode& where, const std::string& name
                    " the previous evaluation's value");
     if (signals_.info(*id).derived)
         derived_reads_.push_back(*id);
+    reads_.push_back(*id);
     return *id;
 }
 

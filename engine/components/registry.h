@@ -27,6 +27,7 @@ public:
     // it (and those computed with it) at every evaluation for this vehicle.
     SignalId read_signal(const XmlNode& where, const std::string& name) const;
     const std::vector<SignalId>& derived_reads() const { return derived_reads_; }
+    const std::vector<SignalId>& reads() const { return reads_; } // every read, in order
     const SignalCatalog& signals() const { return signals_; }
 
     // Reserves continuous states (named for health messages) and table hints. A component reaches its
@@ -57,6 +58,7 @@ private:
     std::uint32_t hints_ = 0;
     bool local_frame_ = false;
     mutable std::vector<SignalId> derived_reads_; // facts found while reading, not part of the context's identity
+    mutable std::vector<SignalId> reads_;
 };
 
 using ComponentFactory = std::function<std::unique_ptr<Component>(const XmlNode&, BuildContext&)>;

@@ -27,7 +27,7 @@ Simulation::Simulation(std::shared_ptr<const Vehicle> vehicle, Environment envir
             inputs_.push_back(id);
     for (const auto& c : vehicle_->components)
         slots_.push_back({c.get(), static_cast<std::uint32_t>(rigid::count + c->state_offset), c->discrete_offset,
-                          hints_.data() + c->hint_offset, c->group()});
+                          hints_.data() + c->hint_offset, c->group(), c->step_constant});
     for (const Slot& slot : slots_)
         if (slot.component->has_mass())
             mass_slots_.push_back(&slot);
@@ -222,7 +222,7 @@ void Simulation::ensure_evaluated()
     derived_valid_ = false;
 }
 
-void Simulation::evaluate(const double* x, double* xdot, double t)
+void Simulation::evaluate(const double* x, double* xdot, double t, bool later_stage)
 {
     const Planet& planet = env_.planet;
     const CoreSignals& cs = vehicle_->core;
@@ -309,6 +309,8 @@ void Simulation::evaluate(const double* x, double* xdot, double t)
     ForceMoment unused; // what components that make no force are handed
     const double* z = z_.data();
     for (const Slot& c : slots_) {
+        if (later_stage && c.step_constant)
+            continue; // its inputs have not changed since the step's first evaluation, nor its outputs
         const ComponentIo io{x + c.state_offset, xdot + c.state_offset, c.hints, z + c.discrete_offset, sig};
         if (c.group == ForceGroup::none) {
             c.component->evaluate(view, io, unused);
@@ -382,13 +384,13 @@ bool Simulation::step()
     // Eq. 2.32-2.36 over the one state vector.
     for (std::size_t i = 0; i < n; ++i)
         stage_[i] = x_[i] + 0.5 * h * k1_[i];
-    evaluate(stage_.data(), k2_.data(), t + 0.5 * h);
+    evaluate(stage_.data(), k2_.data(), t + 0.5 * h, true);
     for (std::size_t i = 0; i < n; ++i)
         stage_[i] = x_[i] + 0.5 * h * k2_[i];
-    evaluate(stage_.data(), k3_.data(), t + 0.5 * h);
+    evaluate(stage_.data(), k3_.data(), t + 0.5 * h, true);
     for (std::size_t i = 0; i < n; ++i)
         stage_[i] = x_[i] + h * k3_[i];
-    evaluate(stage_.data(), k4_.data(), t + h);
+    evaluate(stage_.data(), k4_.data(), t + h, true);
     for (std::size_t i = 0; i < n; ++i)
         stage_[i] = x_[i] + h / 6.0 * (k1_[i] + 2.0 * k2_[i] + 2.0 * k3_[i] + k4_[i]);
 

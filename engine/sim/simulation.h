@@ -92,7 +92,8 @@ public:
 
 private:
     void update_mass();
-    void evaluate(const double* x, double* xdot, double t);
+    // `later_stage`: RK4 stages 2-4, where components that are constant over the step keep their outputs.
+    void evaluate(const double* x, double* xdot, double t, bool later_stage = false);
     void ensure_evaluated();
     bool check_finite(const std::vector<double>& x);
     void check_vehicle_limits();
@@ -118,6 +119,7 @@ private:
         std::uint32_t discrete_offset; // into z
         TableHint* hints;              // its own, in hints_ (which never moves)
         ForceGroup group;
+        bool step_constant;            // evaluated only with the step's first derivative
     };
     std::vector<Slot> slots_;
     std::vector<const Slot*> mass_slots_; // the components that carry mass

@@ -59,6 +59,7 @@ std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, c
 
     const auto components = root.child("components");
     BuildContext ctx(vehicle->signals);
+    std::vector<bool> constant_signal; // by SignalId, as far as the components read so far
     if (components) {
         for (const auto& node : components->all_children()) {
             const std::string kind(node.name());
@@ -73,6 +74,8 @@ std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, c
             for (const auto& other : vehicle->components)
                 if (other->name() == name)
                     node.fail("a component named '" + name + "' already exists; give each a unique name");
+            const auto reads_before = ctx.reads().size();
+            const auto signals_before = vehicle->signals.size();
             const auto states_before = ctx.state_count();
             const auto hints_before = ctx.hint_count();
             const auto discrete_before = ctx.discrete_count();
@@ -83,6 +86,17 @@ std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, c
             component->hint_count = ctx.hint_count() - hints_before;
             component->discrete_offset = discrete_before;
             component->discrete_count = ctx.discrete_count() - discrete_before;
+            // Constant over a step: inputs, and the outputs of pure components that read only those.
+            constant_signal.resize(vehicle->signals.size(), false);
+            for (SignalId id = 0; id < signals_before; ++id)
+                if (vehicle->signals.info(id).access == SignalAccess::input)
+                    constant_signal[id] = true;
+            bool constant = component->pure() && component->state_count == 0;
+            for (auto r = reads_before; r < ctx.reads().size(); ++r)
+                constant = constant && constant_signal[ctx.reads()[r]];
+            component->step_constant = constant;
+            for (SignalId id = signals_before; id < vehicle->signals.size(); ++id)
+                constant_signal[id] = constant;
             vehicle->components.push_back(std::move(component));
         }
     }

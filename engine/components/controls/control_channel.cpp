@@ -49,6 +49,7 @@ public:
     {
         io.signals[output_] = map_(flight.signals[input_], io.hints[0]);
     }
+    bool pure() const override { return true; }
 
 private:
     Table1D map_;

@@ -87,6 +87,7 @@ private:
 class FcsComponent : public Component {
 protected:
     explicit FcsComponent(const FcsReader& r) : Component(r.kind(), r.name(), ForceGroup::none), out_(r.output()) {}
+    bool pure() const override { return true; }
     SignalId out_;
 };
 

@@ -37,6 +37,7 @@ public:
     }
 
     void initial_discrete(double* z) const override { z[0] = z[1] = z[2] = 0.0; }
+    bool pure() const override { return false; } // it reads the time of the stage
 
     void evaluate(const FlightView& flight, const ComponentIo& io, ForceMoment&) const override
     {

@@ -46,6 +46,7 @@ public:
     }
 
     bool has_mass() const override { return true; }
+    bool pure() const override { return true; }
     void add_mass(const double*, const double* signals, MassSum& sum) const override
     {
         sum.add_point(mass(signals), location_bas_);
