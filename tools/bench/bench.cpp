@@ -16,11 +16,12 @@ using kestrel::bench::cases;
 void steps(benchmark::State& state, const kestrel::bench::BenchCase& c)
 {
     const auto s = kestrel::bench::load_case(c);
+    const auto start = kestrel::bench::start_state(s);
     kestrel::Simulation sim(s.vehicle, s.environment, s.step);
-    sim.reset(s.initial, s.start_time);
+    sim.restore(start);
     for (auto _ : state) {
         if (!sim.step())
-            sim.reset(s.initial, s.start_time);
+            sim.restore(start);
     }
     state.SetItemsProcessed(state.iterations());
     state.counters["real_time_factor"] =
@@ -31,8 +32,9 @@ void steps(benchmark::State& state, const kestrel::bench::BenchCase& c)
 void steps_with_output(benchmark::State& state, const kestrel::bench::BenchCase& c, int every)
 {
     const auto s = kestrel::bench::load_case(c);
+    const auto start = kestrel::bench::start_state(s);
     kestrel::Simulation sim(s.vehicle, s.environment, s.step);
-    sim.reset(s.initial, s.start_time);
+    sim.restore(start);
     const auto& core = s.vehicle->core;
     const kestrel::SignalId columns[20] = {core.time,      core.lat,      core.lon,      core.height,   core.vel_ned[0],
                                            core.vel_ned[1], core.vel_ned[2], core.roll,    core.pitch,    core.yaw,
@@ -48,7 +50,7 @@ void steps_with_output(benchmark::State& state, const kestrel::bench::BenchCase&
     long n = 0;
     for (auto _ : state) {
         if (!sim.step())
-            sim.reset(s.initial, s.start_time);
+            sim.restore(start);
         if (++n % every == 0) {
             for (auto id : columns)
                 w.value(sim.signal(id));
@@ -87,14 +89,15 @@ void batch(benchmark::State& state, const kestrel::bench::BenchCase& c)
 {
     const int threads = static_cast<int>(state.range(0));
     const auto s = kestrel::bench::load_case(c);
-    constexpr int flights = 8, steps_each = 2000;
+    const auto start = kestrel::bench::start_state(s);
+    constexpr int flights = 8, steps_each = 10000; // long enough that starting a flight is noise
     for (auto _ : state) {
         std::vector<std::thread> pool;
         for (int t = 0; t < threads; ++t)
             pool.emplace_back([&, t] {
                 for (int f = t; f < flights; f += threads) {
                     kestrel::Simulation sim(s.vehicle, s.environment, s.step);
-                    sim.reset(s.initial, s.start_time);
+                    sim.restore(start);
                     for (int i = 0; i < steps_each && sim.step(); ++i) {
                     }
                 }

@@ -37,7 +37,7 @@ int main(int argc, char** argv)
             continue;
         const auto s = kestrel::bench::load_case(c);
         kestrel::Simulation sim(s.vehicle, s.environment, s.step);
-        sim.reset(s.initial, s.start_time);
+        sim.restore(kestrel::bench::start_state(s));
         const long n = std::atol(argv[2]);
         for (long i = 0; i < n; ++i)
             if (!sim.step())
