@@ -49,23 +49,18 @@ void RecordReader::fail(const std::string& element, const std::string& message) 
     throw LoadError(file_, line_, element, message);
 }
 
-std::string RecordReader::peek()
-{
-    const auto position = in_.tellg();
-    std::string name;
-    in_ >> name;
-    in_.clear();
-    in_.seekg(position);
-    return name;
-}
-
-std::vector<std::string> RecordReader::fields(const std::string& name, std::size_t count)
+std::string RecordReader::next_line(const std::string& name)
 {
     std::string line;
     ++line_;
     if (!std::getline(in_, line))
         fail(name, "the file ends where the record '" + name + "' was expected (a truncated checkpoint?)");
-    std::istringstream words(line);
+    return line;
+}
+
+std::vector<std::string> RecordReader::fields(const std::string& name, std::size_t count)
+{
+    std::istringstream words(next_line(name));
     std::string found;
     std::size_t n = 0;
     words >> found >> n;
@@ -114,10 +109,7 @@ std::vector<std::uint64_t> RecordReader::integers(const std::string& name, std::
 
 std::string RecordReader::text(const std::string& name)
 {
-    std::string line;
-    ++line_;
-    if (!std::getline(in_, line))
-        fail(name, "the file ends where the record '" + name + "' was expected (a truncated checkpoint?)");
+    const std::string line = next_line(name);
     std::istringstream words(line);
     std::string found;
     std::uint64_t bytes = 0;

@@ -32,14 +32,13 @@ public:
     std::vector<std::uint64_t> integers(const std::string& name, std::size_t count = npos);
     std::uint64_t integer(const std::string& name) { return integers(name, 1)[0]; }
     std::string text(const std::string& name);
-    // The next record's name, without reading it ("" at the end of the file).
-    std::string peek();
     [[noreturn]] void fail(const std::string& element, const std::string& message) const;
     const std::string& file() const { return file_; }
 
     static constexpr std::size_t npos = static_cast<std::size_t>(-1);
 
 private:
+    std::string next_line(const std::string& name);
     std::vector<std::string> fields(const std::string& name, std::size_t count);
 
     std::istream& in_;

@@ -1,6 +1,9 @@
 #include "sim/snapshot.h"
 
 #include "io/record_io.h"
+#include "sim/simulation.h"
+
+#include <stdexcept>
 
 namespace kestrel {
 
@@ -39,6 +42,65 @@ SimulationSnapshot read_snapshot(RecordReader& in, const SimulationSnapshot& lik
     s.ground_anchor_ecef = Vec3(anchor[0], anchor[1], anchor[2]);
     s.ground_up_ecef = Vec3(up[0], up[1], up[2]);
     return s;
+}
+
+SimulationSnapshot Simulation::snapshot() const
+{
+    SimulationSnapshot s;
+    s.start_time = start_time_;
+    s.steps = steps_;
+    s.x = x_;
+    s.z = z_;
+    s.k1 = k1_;
+    s.k1_valid = k1_valid_;
+    s.signals = signals_;
+    s.hints = hints_;
+    s.mass.push_back(mass_.mass);
+    for (const auto* block : {mass_.first_moment_bas.data(), mass_.cm_bas.data()})
+        s.mass.insert(s.mass.end(), block, block + 3);
+    s.mass.insert(s.mass.end(), mass_.inertia_o.data(), mass_.inertia_o.data() + 9);
+    s.mass.insert(s.mass.end(), mass_.inverse.data(), mass_.inverse.data() + 36);
+    s.ground_anchor_ecef = ground_anchor_ecef_;
+    s.ground_up_ecef = ground_up_ecef_;
+    return s;
+}
+
+void Simulation::restore(const SimulationSnapshot& s)
+{
+    const auto check = [](const char* what, std::size_t have, std::size_t want) {
+        if (have != want)
+            throw std::invalid_argument(std::string("restore: the snapshot has ") + std::to_string(have) + " " +
+                                        what + ", this vehicle " + std::to_string(want));
+    };
+    check("states", s.x.size(), x_.size());
+    check("derivatives", s.k1.size(), k1_.size());
+    check("discrete states", s.z.size(), z_.size());
+    check("signals", s.signals.size(), signals_.size());
+    check("table hints", s.hints.size(), hints_.size());
+    check("mass values", s.mass.size(), 52);
+    start_time_ = s.start_time;
+    steps_ = s.steps;
+    x_ = s.x;
+    z_ = s.z;
+    k1_ = s.k1;
+    signals_ = s.signals;
+    hints_ = s.hints;
+    const double* m = s.mass.data();
+    mass_.mass = m[0];
+    mass_.first_moment_bas = Eigen::Map<const Vec3>(m + 1);
+    mass_.cm_bas = Eigen::Map<const Vec3>(m + 4);
+    mass_.inertia_o = Eigen::Map<const Mat3>(m + 7);
+    mass_.inverse = Eigen::Map<const Mat6>(m + 16);
+    ground_anchor_ecef_ = s.ground_anchor_ecef;
+    ground_up_ecef_ = s.ground_up_ecef;
+    status_ = SimStatus::ok;
+    failure_.clear();
+    k1_valid_ = s.k1_valid;
+    derived_valid_ = false;
+    if (!vehicle_->limits.empty())
+        k1_valid_ = false; // the evaluation gives the ground plane the limits need (and the same signals)
+    ensure_evaluated();
+    check_vehicle_limits();
 }
 
 } // namespace kestrel

@@ -2,7 +2,7 @@
 // of the same vehicle and environment it continues bit for bit as the one it was taken from would
 // have: continuous and discrete states, the last derivative, every signal (inputs included, so the
 // random seed too), table hints (an interval chosen at a breakpoint can change the last bit of a
-// lookup), the mass model and the ground plane.
+// lookup), the mass model and the ground plane. Simulation::snapshot and ::restore live in snapshot.cpp.
 #pragma once
 
 #include "math/rotation.h"
