@@ -1,8 +1,9 @@
 // Everything about a simulation that changes while it flies, copied out. Restored into a simulation
 // of the same vehicle and environment it continues bit for bit as the one it was taken from would
 // have: continuous and discrete states, the last derivative, every signal (inputs included, so the
-// random seed too), table hints (an interval chosen at a breakpoint can change the last bit of a
-// lookup), the mass model and the ground plane. Simulation::snapshot and ::restore live in snapshot.cpp.
+// random seed too), table hints (they only speed lookups up, but a restored simulation then does the
+// very same work), the mass model and the ground plane. Simulation::snapshot and ::restore live in
+// snapshot.cpp.
 #pragma once
 
 #include "math/rotation.h"
