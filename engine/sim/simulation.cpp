@@ -186,7 +186,6 @@ void Simulation::evaluate(const double* x, double* xdot, double t, bool later_st
     const auto ned2ecef = frame.ecef2ned.transpose(); // an expression: no copy unless used
     const AirState air = env_.atmosphere.at_geometric_height(geo.h);
 
-    const Vec3 omg_earth_ecef(0.0, 0.0, planet.omega);
     const Vec3 omg_earth_bas = ecef2bas.col(2) * planet.omega;
     const Vec3 omg_rel_bas = omg_bas - omg_earth_bas;
 
@@ -292,7 +291,9 @@ void Simulation::evaluate(const double* x, double* xdot, double t, bool later_st
 
     // Inertial acceleration of O is V̇ + (Ω + ω_e) × V + ω_e × (ω_e × r): the body-frame derivative of
     // the Earth-relative velocity plus the transport, Coriolis and centrifugal terms.
-    const Vec3 cent_bas = ecef2bas * omg_earth_ecef.cross(omg_earth_ecef.cross(Vec3(r_ecef)));
+    // ω_e × (ω_e × r) with ω_e along ECEF z, written out (the same roundings as the two cross products).
+    const double w = planet.omega;
+    const Vec3 cent_bas = ecef2bas * Vec3(-(w * (w * r_ecef.x())), -(w * (w * r_ecef.y())), 0.0);
     const Vec3 acc_frame_bas = (omg_bas + omg_earth_bas).cross(vel_bas) + cent_bas;
 
     // Eq. 2.21-2.25 with those terms: M ṡ = R.

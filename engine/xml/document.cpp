@@ -4,7 +4,6 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
-#include <sstream>
 
 namespace kestrel {
 namespace {
@@ -70,12 +69,13 @@ XmlDocument::XmlDocument(const std::filesystem::path& path) : path_(path), file_
     if (size > max_xml_file_bytes)
         throw LoadError(file_, 0, "", "file is " + std::to_string(size) + " bytes, more than the limit of " +
                                           std::to_string(max_xml_file_bytes) + " bytes for an XML file");
+    // Read straight into one string of the known size: a stream buffer and its copy would hold the
+    // text twice more while tinyxml2 parses its own.
     std::ifstream in(path, std::ios::binary);
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    if (!in.good() && !in.eof())
+    std::string content(static_cast<std::size_t>(size), '\0');
+    in.read(content.data(), static_cast<std::streamsize>(size));
+    if (!in || in.gcount() != static_cast<std::streamsize>(size))
         throw LoadError(file_, 0, "", "cannot read file");
-    const std::string content = buffer.str();
     std::size_t tags = 0;
     for (std::size_t i = 0; i < content.size(); ++i) {
         if (content[i] == '<' && ++tags > max_xml_tags) {
