@@ -106,11 +106,21 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c)
         throw std::runtime_error(file.string() + ": error: cannot write the checkpoint: " + ec.message());
 }
 
-std::filesystem::path checkpoint_script(const std::filesystem::path& file)
+namespace {
+
+std::ifstream open_checkpoint(const std::filesystem::path& file)
 {
     std::ifstream f(file, std::ios::binary);
     if (!f)
         throw LoadError(file.string(), 0, "", "cannot read the checkpoint: " + std::string(std::strerror(errno)));
+    return f;
+}
+
+} // namespace
+
+std::filesystem::path checkpoint_script(const std::filesystem::path& file)
+{
+    std::ifstream f = open_checkpoint(file);
     RecordReader in(f, file.string());
     Checkpoint c;
     header(in, c);
@@ -119,9 +129,7 @@ std::filesystem::path checkpoint_script(const std::filesystem::path& file)
 
 Checkpoint read_checkpoint(const std::filesystem::path& file, const Scenario& s, const Simulation& sim)
 {
-    std::ifstream f(file, std::ios::binary);
-    if (!f)
-        throw LoadError(file.string(), 0, "", "cannot read the checkpoint: " + std::string(std::strerror(errno)));
+    std::ifstream f = open_checkpoint(file);
     RecordReader in(f, file.string());
     Checkpoint c;
     header(in, c);
