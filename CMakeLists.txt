@@ -14,12 +14,22 @@ option(KESTREL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(KESTREL_BUILD_TESTS "Build the test suite" ON)
 option(KESTREL_FUZZ "Build the libFuzzer target of the loaders (needs clang)" OFF)
 option(KESTREL_TSAN "Build with ThreadSanitizer" OFF)
+# Portable by default (x86-64 baseline, SSE2): the same binary and the same bits on every machine.
+# A CPU level such as x86-64-v3 (AVX2) or native runs a step in about a fifth fewer instructions
+# (README, Performance); results may then differ in the last bits from the portable build's.
+set(KESTREL_MARCH "" CACHE STRING "Target CPU for -march (empty: the compiler's portable default)")
 # ThreadSanitizer's runtime cannot share a process with AddressSanitizer's.
 if(KESTREL_TSAN AND (KESTREL_SANITIZE OR KESTREL_FUZZ))
   message(FATAL_ERROR "KESTREL_TSAN cannot be combined with KESTREL_SANITIZE or KESTREL_FUZZ (both use AddressSanitizer)")
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# Nothing reads errno after a math call: without it sqrt is one instruction, with no call on the side
+# for a negative argument (the results are the same).
+add_compile_options(-fno-math-errno)
+if(KESTREL_MARCH)
+  add_compile_options(-march=${KESTREL_MARCH})
+endif()
 # GCC 12 reports a false -Wrestrict inside libstdc++ for "literal" + std::string at -O3
 # (GCC bug 105329, fixed in GCC 13); it points at no fault of ours.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)

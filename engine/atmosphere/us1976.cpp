@@ -37,6 +37,20 @@ constexpr std::array<double, 13> mw_ratio{{1.000000, 0.999996, 0.999989, 0.99997
                                            0.999909, 0.999870, 0.999829, 0.999786, 0.999741,
                                            0.999694, 0.999641, 0.999579}};
 
+// The ratios of successive terms of the series at_geometric_height_near sums, per layer: for (1 + x)^n
+// the binomial coefficients give c_k = (n − k + 1)/k, for e^x c_k = 1/k (k = 1 … 7).
+constexpr auto series_steps = [] {
+    std::array<std::array<double, 7>, layers.size()> steps{};
+    for (std::size_t j = 0; j < layers.size(); ++j) {
+        const double n = layers[j].lapse == 0.0 ? 0.0 : -g0_M0_over_R / layers[j].lapse;
+        for (std::size_t k = 1; k <= 7; ++k) {
+            const double kd = static_cast<double>(k);
+            steps[j][k - 1] = layers[j].lapse == 0.0 ? 1.0 / kd : (n - (kd - 1.0)) / kd;
+        }
+    }
+    return steps;
+}();
+
 constexpr double H_min = Atm::geopotential_from_geometric(Atm::min_geometric_height);
 constexpr double H_max = Atm::geopotential_from_geometric(Atm::max_geometric_height);
 constexpr double H_mw_start = Atm::geopotential_from_geometric(mw_ratio_z0);
@@ -103,10 +117,45 @@ AirState StandardAtmosphere1976::at_geopotential_height(double H) const
 {
     H = std::clamp(H, H_min, H_max);
     const int j = layer_index(H);
-    const Layer& L = layers[static_cast<std::size_t>(j)];
+    const auto ju = static_cast<std::size_t>(j);
+    return state_at(H, j, layer_pressure(layers[ju], base_pressure_[ju], H));
+}
 
+AirAnchor StandardAtmosphere1976::anchor(double h, double pressure) const
+{
+    const double H = std::clamp(geopotential_from_geometric(std::clamp(h, min_geometric_height,
+                                                                       max_geometric_height)), H_min, H_max);
+    return {H, pressure, layer_index(H)};
+}
+
+AirState StandardAtmosphere1976::at_geometric_height_near(double h, const AirAnchor& anchor) const
+{
+    const double H = std::clamp(geopotential_from_geometric(std::clamp(h, min_geometric_height,
+                                                                       max_geometric_height)), H_min, H_max);
+    if (anchor.layer < 0)
+        return at_geopotential_height(H);
+    const auto j = static_cast<std::size_t>(anchor.layer);
+    const Layer& L = layers[j];
+    // The layers as layer_index has them: the first extends down, the last up.
+    const bool same_layer = (j == 0 || H >= L.H) && (j + 1 == layers.size() || H < layers[j + 1].H);
+    const double dH = H - anchor.H;
+    // |n x| = g0 M0 |ΔH|/(R* T_a) <= 4e-3, with T_a >= 180 K at every height.
+    if (!same_layer || std::abs(g0_M0_over_R * dH) > 4e-3 * 180.0)
+        return at_geopotential_height(H);
+    // Eq. 2.39: p/p_a = (1 + x)^n, x = L ΔH/T_a, n = −g0 M0/(R* L); eq. 2.40 (isothermal): p/p_a = e^x,
+    // x = −g0 M0 ΔH/(R* T). Either way 1 + c_1 x (1 + c_2 x (1 + …)), the c_k of series_steps.
+    const double x = L.lapse == 0.0 ? -g0_M0_over_R * dH / L.T : L.lapse * dH / (L.T + L.lapse * (anchor.H - L.H));
+    const auto& c = series_steps[j];
+    double ratio = 1.0;
+    for (std::size_t k = c.size(); k-- > 0;)
+        ratio = 1.0 + c[k] * x * ratio;
+    return state_at(H, anchor.layer, anchor.pressure * ratio);
+}
+
+AirState StandardAtmosphere1976::state_at(double H, int j, double p) const
+{
+    const Layer& L = layers[static_cast<std::size_t>(j)];
     const double TM_std = L.T + L.lapse * (H - L.H);   // (eq. 2.38)
-    const double p = layer_pressure(L, base_pressure_[static_cast<std::size_t>(j)], H);
     const double TM = TM_std + temperature_offset_;
     const double T = TM_std * molecular_weight_ratio(H) + temperature_offset_;
 

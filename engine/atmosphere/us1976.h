@@ -32,6 +32,13 @@ struct AirState {
     double kinematic_viscosity;   // [m^2/s]
 };
 
+// The pressure found at one geopotential height, for at_geometric_height_near.
+struct AirAnchor {
+    double H = 0.0;        // geopotential height, clamped [m']
+    double pressure = 0.0; // [Pa]
+    int layer = -1;        // -1: none yet
+};
+
 class StandardAtmosphere1976 {
 public:
     // temperature_offset: sea-level (and every-level) temperature deviation [K]; throws
@@ -40,6 +47,14 @@ public:
 
     AirState at_geometric_height(double h) const;      // h: geometric height [m]
     AirState at_geopotential_height(double H) const;   // H: geopotential height [m']
+    // The anchor of at_geometric_height(h), given the pressure it returned there.
+    AirAnchor anchor(double h, double pressure) const;
+    // The same state at h found from the pressure at an anchor a few tens of metres away in the same
+    // layer, without a pow or an exp: p/p_a = (T/T_a)^(−g0 M0/(R* L)) = (1 + x)^n, x = L ΔH/T_a, summed as
+    // its binomial series (an exp series in an isothermal layer) while |n x| ≤ 4e-3, where the terms
+    // left out are below 1e-23 of the sum. Further away, or in another layer: at_geometric_height(h).
+    // The RK4 stages of a step are anchored at its start (a vehicle moves metres within a step).
+    AirState at_geometric_height_near(double h, const AirAnchor& anchor) const;
 
     static constexpr double max_geometric_height = 86000.0;
     static constexpr double min_geometric_height = -5000.0;
@@ -61,6 +76,7 @@ public:
 
 private:
     static constexpr int layer_count = 7;
+    AirState state_at(double H, int layer, double pressure) const;
     std::array<double, layer_count> base_pressure_{};   // p_j at the base of each layer [Pa]
     double temperature_offset_;
 };

@@ -9,6 +9,7 @@
 #include "earth/ground.h"
 #include "math/rotation.h"
 #include "math/table.h"
+#include "sim/signal_catalog.h"
 
 #include <cstdint>
 #include <string>
@@ -39,6 +40,13 @@ struct FlightView {
     double mach = 0.0;
     double dynamic_pressure = 0.0;   // [Pa]
     const double* signals = nullptr; // every signal, by SignalId
+    // By SignalId, whether this evaluation must write the signal. All of them at a step's first
+    // evaluation (the one at its start state, whose signals outputs and events see); in RK4 stages 2-4
+    // only those some component reads, for the others are written again at the step's end before anyone
+    // looks. A component may skip the work behind an output that is not wanted.
+    // Null (a view made by hand) wants everything.
+    const std::uint8_t* wanted = nullptr;
+    bool want(SignalId id) const { return !wanted || wanted[id] != 0; }
 };
 
 // What a component owns in the simulation's arrays, for one evaluation.

@@ -9,6 +9,41 @@
 
 
 namespace kestrel {
+namespace {
+
+// The RK4 stage states out = x + a·k (eq. 2.32-2.35); the arrays never overlap.
+void add_scaled(double* __restrict out, const double* __restrict x, double a, const double* __restrict k,
+                std::size_t n)
+{
+    for (std::size_t i = 0; i < n; ++i)
+        out[i] = x[i] + a * k[i];
+}
+
+// Eq. 2.36: x + h/6·(k1 + 2 k2 + 2 k3 + k4).
+void rk4_combine(double* __restrict out, const double* __restrict x, double h, const double* __restrict k1,
+                 const double* __restrict k2, const double* __restrict k3, const double* __restrict k4,
+                 std::size_t n)
+{
+    const double h6 = h / 6.0;
+    for (std::size_t i = 0; i < n; ++i)
+        out[i] = x[i] + h6 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+}
+
+// True when no value is infinite or NaN: v·0 is 0 for every finite v, NaN otherwise.
+bool all_finite(const double* v, std::size_t n)
+{
+    double a = 0.0, b = 0.0;
+    std::size_t i = 0;
+    for (; i + 1 < n; i += 2) {
+        a += v[i] * 0.0;
+        b += v[i + 1] * 0.0;
+    }
+    if (i < n)
+        a += v[i] * 0.0;
+    return a + b == 0.0;
+}
+
+} // namespace
 
 Simulation::Simulation(std::shared_ptr<const Vehicle> vehicle, Environment environment, double step)
     : vehicle_(std::move(vehicle)), env_(std::move(environment)), mass_(mass_about_origin(vehicle_->mass)), dt_(step)
@@ -32,6 +67,21 @@ Simulation::Simulation(std::shared_ptr<const Vehicle> vehicle, Environment envir
         if (slot.component->has_mass())
             mass_slots_.push_back(&slot);
     base_mass_ = mass_about_origin(vehicle_->mass);
+
+    const CoreSignals& cs = vehicle_->core;
+    const auto read = [&](std::initializer_list<SignalId> ids) {
+        bool any = false;
+        for (SignalId id : ids)
+            any = any || vehicle_->read_by_components[id] != 0;
+        return any;
+    };
+    later_writes_.motion = read({cs.height, cs.height_agl, cs.u, cs.v, cs.w, cs.p, cs.q, cs.r, cs.p_inertial,
+                                 cs.q_inertial, cs.r_inertial});
+    later_writes_.air = read({cs.temperature, cs.pressure, cs.density, cs.speed_of_sound, cs.dynamic_viscosity,
+                              cs.kinematic_viscosity, cs.true_airspeed, cs.mach, cs.dynamic_pressure});
+    later_writes_.loads = read({cs.aero_force[0], cs.aero_force[1], cs.aero_force[2], cs.aero_moment[0],
+                                cs.aero_moment[1], cs.aero_moment[2], cs.load_factor[0], cs.load_factor[1],
+                                cs.load_factor[2], cs.gravity});
 }
 
 std::string Simulation::state_name(std::size_t i) const
@@ -184,7 +234,8 @@ void Simulation::evaluate(const double* x, double* xdot, double t, bool later_st
                                       : GeodeticFrame{Geodetic{0.0, 0.0, ecef_to_height(planet, r_ecef)}};
     const Geodetic& geo = frame.geo;
     const auto ned2ecef = frame.ecef2ned.transpose(); // an expression: no copy unless used
-    const AirState air = env_.atmosphere.at_geometric_height(geo.h);
+    const AirState air = later_stage ? env_.atmosphere.at_geometric_height_near(geo.h, air_anchor_)
+                                     : env_.atmosphere.at_geometric_height(geo.h);
 
     const Vec3 omg_earth_bas = ecef2bas.col(2) * planet.omega;
     const Vec3 omg_rel_bas = omg_bas - omg_earth_bas;
@@ -217,24 +268,31 @@ void Simulation::evaluate(const double* x, double* xdot, double t, bool later_st
     view.mach = view.airspeed / air.speed_of_sound;
     view.dynamic_pressure = 0.5 * air.density * view.airspeed * view.airspeed;
     view.signals = sig;
+    view.wanted = later_stage ? vehicle_->read_by_components.data() : vehicle_->every_signal.data();
+    const bool motion = !later_stage || later_writes_.motion, air_data = !later_stage || later_writes_.air;
+    const bool loads = !later_stage || later_writes_.loads;
 
     sig[cs.time] = t;
-    sig[cs.height] = geo.h;
-    sig[cs.height_agl] = view.height_agl;
-    for (int i = 0; i < 3; ++i) {
-        sig[(&cs.u)[i]] = vel_bas[i];
-        sig[(&cs.p)[i]] = omg_rel_bas[i];
-        sig[(&cs.p_inertial)[i]] = omg_bas[i];
+    if (motion) {
+        sig[cs.height] = geo.h;
+        sig[cs.height_agl] = view.height_agl;
+        for (int i = 0; i < 3; ++i) {
+            sig[(&cs.u)[i]] = vel_bas[i];
+            sig[(&cs.p)[i]] = omg_rel_bas[i];
+            sig[(&cs.p_inertial)[i]] = omg_bas[i];
+        }
     }
-    sig[cs.temperature] = air.temperature;
-    sig[cs.pressure] = air.pressure;
-    sig[cs.density] = air.density;
-    sig[cs.speed_of_sound] = air.speed_of_sound;
-    sig[cs.dynamic_viscosity] = air.dynamic_viscosity;
-    sig[cs.kinematic_viscosity] = air.kinematic_viscosity;
-    sig[cs.true_airspeed] = view.airspeed;
-    sig[cs.mach] = view.mach;
-    sig[cs.dynamic_pressure] = view.dynamic_pressure;
+    if (air_data) {
+        sig[cs.temperature] = air.temperature;
+        sig[cs.pressure] = air.pressure;
+        sig[cs.density] = air.density;
+        sig[cs.speed_of_sound] = air.speed_of_sound;
+        sig[cs.dynamic_viscosity] = air.dynamic_viscosity;
+        sig[cs.kinematic_viscosity] = air.kinematic_viscosity;
+        sig[cs.true_airspeed] = view.airspeed;
+        sig[cs.mach] = view.mach;
+        sig[cs.dynamic_pressure] = view.dynamic_pressure;
+    }
 
     if (vehicle_->derived_in_stage) {
         // What the components read, from what this evaluation has computed already: the values are those
@@ -266,28 +324,31 @@ void Simulation::evaluate(const double* x, double* xdot, double t, bool later_st
         }
     }
     const Vec3& cm_bas = mass_.cm_bas;
-    const Vec3 aero_mom_cm = aero_mom_bas - cm_bas.cross(aero_for_bas);
-    for (int i = 0; i < 3; ++i) {
-        sig[cs.aero_force[i]] = aero_for_bas[i];
-        sig[cs.aero_moment[i]] = aero_mom_cm[i];
+    if (loads) {
+        const Vec3 aero_mom_cm = aero_mom_bas - cm_bas.cross(aero_for_bas);
+        for (int i = 0; i < 3; ++i) {
+            sig[cs.aero_force[i]] = aero_for_bas[i];
+            sig[cs.aero_moment[i]] = aero_mom_cm[i];
+        }
+        // Specific force: everything but gravitation, per unit mass (what an accelerometer at the CM reads).
+        const double per_g0 = 1.0 / (mass_.mass * StandardAtmosphere1976::g0);
+        sig[cs.load_factor[0]] = for_bas[0] * per_g0;
+        sig[cs.load_factor[1]] = for_bas[1] * per_g0;
+        sig[cs.load_factor[2]] = -for_bas[2] * per_g0;
     }
-
-    // Specific force: everything but gravitation, per unit mass (what an accelerometer at the CM reads).
-    const double per_g0 = 1.0 / (mass_.mass * StandardAtmosphere1976::g0);
-    sig[cs.load_factor[0]] = for_bas[0] * per_g0;
-    sig[cs.load_factor[1]] = for_bas[1] * per_g0;
-    sig[cs.load_factor[2]] = -for_bas[2] * per_g0;
     last_ground_up_bas_ = view.ground_up_bas;
     last_ground_distance_ = view.ground_distance;
 
     // Gravitation acts at the centre of mass, so it is evaluated there; its moment about O is S × g.
-    const Vec3 r_cm_ecef = r_ecef + ecef2bas.transpose() * cm_bas;
-    const Vec3 grav_ecef = gravitation_ecef(planet, r_cm_ecef);
-    const Vec3 grav_bas = ecef2bas * grav_ecef;
-    sig[cs.gravity] = grav_ecef.norm();
+    // With the centre of mass at O (S = 0: a sphere, a NASA brick) every term in S vanishes, and so do
+    // the off-diagonal blocks of the inverse mass matrix.
     const Vec3& s_bas = mass_.first_moment_bas;
+    const bool centred = s_bas.x() == 0.0 && s_bas.y() == 0.0 && s_bas.z() == 0.0;
+    const Vec3 grav_ecef = gravitation_ecef(planet, centred ? Vec3(r_ecef) : Vec3(r_ecef + ecef2bas.transpose() * cm_bas));
+    const Vec3 grav_bas = ecef2bas * grav_ecef;
+    if (loads)
+        sig[cs.gravity] = grav_ecef.norm();
     for_bas += mass_.mass * grav_bas;
-    mom_bas += s_bas.cross(grav_bas);
 
     // Inertial acceleration of O is V̇ + (Ω + ω_e) × V + ω_e × (ω_e × r): the body-frame derivative of
     // the Earth-relative velocity plus the transport, Coriolis and centrifugal terms.
@@ -297,18 +358,26 @@ void Simulation::evaluate(const double* x, double* xdot, double t, bool later_st
     const Vec3 acc_frame_bas = (omg_bas + omg_earth_bas).cross(vel_bas) + cent_bas;
 
     // Eq. 2.21-2.25 with those terms: M ṡ = R.
-    Vec6 rhs;
-    rhs.head<3>() = for_bas - mass_.mass * acc_frame_bas - omg_bas.cross(omg_bas.cross(s_bas));
-    rhs.tail<3>() = mom_bas - omg_bas.cross(mass_.inertia_o * omg_bas) - s_bas.cross(acc_frame_bas);
-    const Vec6 sdot = mass_.inverse * rhs;
+    Eigen::Map<Vec3> vel_dot(xdot + rigid::vel), omg_dot(xdot + rigid::omg);
+    const Vec3 for_rhs = for_bas - mass_.mass * acc_frame_bas;
+    const Vec3 mom_rhs = mom_bas - omg_bas.cross(mass_.inertia_o * omg_bas);
+    if (centred) {
+        vel_dot = mass_.inverse.topLeftCorner<3, 3>() * for_rhs;
+        omg_dot = mass_.inverse.bottomRightCorner<3, 3>() * mom_rhs;
+    } else {
+        Vec6 rhs;
+        rhs.head<3>() = for_rhs - omg_bas.cross(omg_bas.cross(s_bas));
+        rhs.tail<3>() = mom_rhs + s_bas.cross(grav_bas) - s_bas.cross(acc_frame_bas);
+        const Vec6 sdot = mass_.inverse * rhs;
+        vel_dot = sdot.head<3>();
+        omg_dot = sdot.tail<3>();
+    }
 
     // Eq. 2.26 (erratum): position rate in ECEF; eq. 2.28 with rates relative to ECEF.
-    Eigen::Map<Vec3> pos_dot(xdot + rigid::pos), vel_dot(xdot + rigid::vel), omg_dot(xdot + rigid::omg);
+    Eigen::Map<Vec3> pos_dot(xdot + rigid::pos);
     Eigen::Map<Quat> att_dot(xdot + rigid::att);
     pos_dot = ecef2bas.transpose() * vel_bas;
     att_dot = quat_rate(att, omg_rel_bas);
-    vel_dot = sdot.head<3>();
-    omg_dot = sdot.tail<3>();
 }
 
 bool Simulation::step()
@@ -318,23 +387,23 @@ bool Simulation::step()
     ensure_evaluated();
     const std::size_t n = x_.size();
     const double t = time(), h = dt_;
+    // The stages find the air from the pressure at the step's start, which its evaluation wrote.
+    air_anchor_ = env_.atmosphere.anchor(signals_[vehicle_->core.height], signals_[vehicle_->core.pressure]);
     if (vehicle_->has_discrete)
         for (const auto& c : vehicle_->components)
             if (c->discrete_count)
                 c->update_discrete(h, z_.data() + c->discrete_offset, z_next_.data() + c->discrete_offset,
                                    signals_.data());
     // Eq. 2.32-2.36 over the one state vector.
-    for (std::size_t i = 0; i < n; ++i)
-        stage_[i] = x_[i] + 0.5 * h * k1_[i];
-    evaluate(stage_.data(), k2_.data(), t + 0.5 * h, true);
-    for (std::size_t i = 0; i < n; ++i)
-        stage_[i] = x_[i] + 0.5 * h * k2_[i];
-    evaluate(stage_.data(), k3_.data(), t + 0.5 * h, true);
-    for (std::size_t i = 0; i < n; ++i)
-        stage_[i] = x_[i] + h * k3_[i];
-    evaluate(stage_.data(), k4_.data(), t + h, true);
-    for (std::size_t i = 0; i < n; ++i)
-        stage_[i] = x_[i] + h / 6.0 * (k1_[i] + 2.0 * k2_[i] + 2.0 * k3_[i] + k4_[i]);
+    double* stage = stage_.data();
+    const double *x = x_.data(), *k1 = k1_.data(), *k2 = k2_.data(), *k3 = k3_.data(), *k4 = k4_.data();
+    add_scaled(stage, x, 0.5 * h, k1, n);
+    evaluate(stage, k2_.data(), t + 0.5 * h, true);
+    add_scaled(stage, x, 0.5 * h, k2, n);
+    evaluate(stage, k3_.data(), t + 0.5 * h, true);
+    add_scaled(stage, x, h, k3, n);
+    evaluate(stage, k4_.data(), t + h, true);
+    rk4_combine(stage, x, h, k1, k2, k3, k4, n);
 
     // The quaternion's norm drifts by the integration error only; project it back each step.
     Eigen::Map<Quat> att(&stage_[rigid::att]);
@@ -359,6 +428,8 @@ bool Simulation::step()
 
 bool Simulation::check_finite(const std::vector<double>& x)
 {
+    if (all_finite(x.data(), x.size()))
+        return true;
     for (std::size_t i = 0; i < x.size(); ++i) {
         if (!std::isfinite(x[i])) {
             status_ = SimStatus::non_finite;

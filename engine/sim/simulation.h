@@ -132,6 +132,12 @@ private:
     Vec3 last_ground_up_bas_ = Vec3(0.0, 0.0, -1.0);
     double last_ground_distance_ = 0.0;
     LimitCheck limit_check_;
+    AirAnchor air_anchor_; // the air at the step's start, for its later stages
+    // The core signals RK4 stages 2-4 write, by family: only those some component reads (see
+    // FlightView::wanted); the step's first evaluation writes them all.
+    struct CoreWrites {
+        bool motion = true, air = true, loads = true;
+    } later_writes_;
 };
 
 } // namespace kestrel

@@ -109,6 +109,10 @@ std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, c
     for (SignalId id : ctx.derived_reads())
         vehicle->derived_stage_groups |= derived_group(vehicle->core, id);
     vehicle->derived_in_stage = vehicle->derived_stage_groups != 0;
+    vehicle->read_by_components.assign(vehicle->signals.size(), 0);
+    for (SignalId id : ctx.reads())
+        vehicle->read_by_components[id] = 1;
+    vehicle->every_signal.assign(vehicle->signals.size(), 1);
     vehicle->discrete_names = ctx.discrete_names();
     vehicle->has_discrete = !vehicle->discrete_names.empty();
     for (const auto& c : vehicle->components)

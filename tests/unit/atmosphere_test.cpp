@@ -210,3 +210,45 @@ TEST_CASE("heights outside -5 km to 86 km clamp to the end states", "[atmosphere
     CHECK(std::isfinite(atm.at_geometric_height(std::numeric_limits<double>::max()).pressure));
     CHECK(top.pressure > 0.0);
 }
+
+TEST_CASE("the air found from a nearby anchor is the air found from scratch, to a few ulp, in every layer",
+          "[atmosphere]")
+{
+    for (const double offset : {0.0, 15.0, -20.0}) {
+        const StandardAtmosphere1976 atm(offset);
+        double worst = 0.0;
+        int anchored = 0;
+        // Anchors through every layer (and below sea level), queries up to ±30 m away.
+        for (double h0 = -4900.0; h0 < 85900.0; h0 += 733.1) {
+            const AirAnchor anchor = atm.anchor(h0, atm.at_geometric_height(h0).pressure);
+            for (const double dh : {-30.0, -7.3, -0.01, 0.0, 0.02, 3.9, 12.5, 30.0}) {
+                const AirState near = atm.at_geometric_height_near(h0 + dh, anchor);
+                const AirState far = atm.at_geometric_height(h0 + dh);
+                worst = std::max(worst, std::abs(near.pressure - far.pressure) / far.pressure);
+                CHECK(near.temperature == far.temperature);
+                CHECK(near.speed_of_sound == far.speed_of_sound);
+                CHECK(near.density == Approx(far.density).epsilon(1e-14));
+                CHECK(near.kinematic_viscosity == Approx(far.kinematic_viscosity).epsilon(1e-14));
+                anchored += near.pressure != far.pressure ? 1 : 0;
+            }
+        }
+        INFO("temperature offset " << offset << " K: worst pressure difference " << worst);
+        // The pow of eq. 2.39 carries the rounding of T_b/T times its exponent, up to 34 (20-32 km): the
+        // two agree to that. The series, of terms in ΔH, does not amplify it.
+        CHECK(worst < 40 * std::numeric_limits<double>::epsilon());
+        CHECK(anchored > 0); // the series did the work, or the test would prove nothing
+    }
+}
+
+TEST_CASE("far from its anchor, or across a layer boundary, the air is found from scratch", "[atmosphere]")
+{
+    const StandardAtmosphere1976 atm;
+    const double h0 = 10990.0; // 10 m below the tropopause (geometric 11 019 m is H = 11 000 m')
+    const AirAnchor anchor = atm.anchor(h0, atm.at_geometric_height(h0).pressure);
+    for (const double h : {h0 + 40.0, h0 - 200.0, h0 + 1000.0, 90000.0, -6000.0}) {
+        INFO("h = " << h);
+        CHECK(atm.at_geometric_height_near(h, anchor).pressure == atm.at_geometric_height(h).pressure);
+    }
+    // No anchor yet: from scratch.
+    CHECK(atm.at_geometric_height_near(500.0, AirAnchor{}).pressure == atm.at_geometric_height(500.0).pressure);
+}

@@ -159,6 +159,7 @@ struct Stand {
         view.omg_bas = view.omg_rel_bas = omg;
         view.airspeed = airspeed;
         view.signals = signals.data();
+        view.wanted = vehicle->every_signal.data();
         x[engine->state_offset] = shaft_rpm * rpm;
         ComponentIo io{x.data() + engine->state_offset, xdot.data() + engine->state_offset,
                        hints.data() + engine->hint_offset, nullptr, signals.data()};

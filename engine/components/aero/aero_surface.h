@@ -32,6 +32,14 @@ struct CoefficientSet {
     int present_count = 0;
     bool present(int i) const { return !c[i].empty(); }
     bool any_moment() const { return present(c_roll) || present(c_pitch) || present(c_yaw); }
+    // True if a present coefficient has a term of that variable (α or β, for the angles to compute).
+    bool uses(CoefficientVariable::Kind kind) const
+    {
+        for (const auto& coefficient : c)
+            if (coefficient.uses(kind))
+                return true;
+        return false;
+    }
     // True if any coefficient has a <damping rate="…"> term on that rate axis (0 p, 1 q, 2 r).
     bool damps(int rate_axis) const;
     // Adds each present coefficient to out[i].
@@ -50,20 +58,24 @@ CoefficientSet read_coefficient_set(const XmlNode& node, BuildContext& ctx, Coef
                                     std::uint32_t& next_hint, unsigned allowed = 0x3f, const char* why_not = "");
 
 // The air-relative flow at a point r of the body: V_O + Ω × r (eq. 2.50), with the angles of the
-// errata for eq. 2.48-2.49, the local dynamic pressure and Mach number.
+// errata for eq. 2.48-2.49, the local dynamic pressure and Mach number. An angle that is neither read by
+// the coefficients nor wanted as an output (FlightView::wanted) may be skipped: it is then left 0.
 struct LocalFlow {
     Vec3 vel_bas = Vec3::Zero();
     AirAngles angles;
     double alpha = 0.0, beta = 0.0, qbar = 0.0, mach = 0.0;
 };
-inline LocalFlow local_flow(const FlightView& flight, const Vec3& r_bas)
+inline LocalFlow local_flow(const FlightView& flight, const Vec3& r_bas, bool need_alpha = true,
+                            bool need_beta = true)
 {
     LocalFlow f;
     // Eq. 2.50: the air-relative velocity of the point; the air mass does not rotate with the body.
     f.vel_bas = flight.vel_air_bas + flight.omg_rel_bas.cross(r_bas);
     f.angles = air_angles(f.vel_bas);
-    f.alpha = angle_of_attack(f.angles);
-    f.beta = sideslip_angle(f.angles);
+    if (need_alpha)
+        f.alpha = angle_of_attack(f.angles);
+    if (need_beta)
+        f.beta = sideslip_angle(f.angles);
     f.qbar = 0.5 * flight.air.density * f.angles.airspeed * f.angles.airspeed;
     f.mach = f.angles.airspeed / flight.air.speed_of_sound;
     return f;

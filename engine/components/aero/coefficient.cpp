@@ -66,6 +66,11 @@ double Coefficient::sum_terms(const CoefficientInputs& in, const CoefficientTabl
 {
     double sum = 0.0;
     for (const auto& t : terms) {
+        // A term times zero (flaps up) adds ±0, which leaves the sum as it is (never -0: it starts at +0):
+        // skipped, it costs no table lookup.
+        const double factor = t.multiplied ? t.factor.value(in) : 1.0;
+        if (factor == 0.0)
+            continue;
         double v = 0.0;
         switch (t.kind) {
         case CoefficientTerm::Kind::constant: v = t.gain; break;
@@ -80,7 +85,7 @@ double Coefficient::sum_terms(const CoefficientInputs& in, const CoefficientTabl
                                    hints[t.hint + 1], hints[t.hint + 2]);
             break;
         }
-        sum += t.multiplied ? v * t.factor.value(in) : v;
+        sum += t.multiplied ? v * factor : v;
     }
     return sum;
 }

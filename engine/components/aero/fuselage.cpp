@@ -26,6 +26,8 @@ public:
 
         std::uint32_t hint = 0;
         coefficients_ = read_coefficient_set(node, ctx, tables_, hint);
+        uses_alpha_ = coefficients_.uses(CoefficientVariable::Kind::alpha);
+        uses_beta_ = coefficients_.uses(CoefficientVariable::Kind::beta);
         if (coefficients_.any_moment() && !(length_ > 0.0))
             node.fail("a moment coefficient (<roll>, <pitch> or <yaw>) needs a positive <length>, the reference "
                       "length of all three moments");
@@ -42,7 +44,8 @@ public:
 
     void evaluate(const FlightView& flight, const ComponentIo& io, ForceMoment& out) const override
     {
-        const LocalFlow flow = local_flow(flight, r_ac_);
+        const LocalFlow flow = local_flow(flight, r_ac_, uses_alpha_ || flight.want(out_alpha_),
+                                          uses_beta_ || flight.want(out_beta_));
         CoefficientInputs in = coefficient_inputs(flow, flight);
         const double rate_scale = length_ / (2.0 * std::max(flow.angles.airspeed, min_airspeed_));
         for (int i = 0; i < 3; ++i)
@@ -64,6 +67,7 @@ public:
 
 private:
     double area_ = 0.0, length_ = 0.0, min_airspeed_ = 0.1;
+    bool uses_alpha_ = false, uses_beta_ = false; // by the coefficients
     Vec3 r_ac_ = Vec3::Zero();
     CoefficientTables tables_;
     CoefficientSet coefficients_;

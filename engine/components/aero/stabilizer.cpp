@@ -40,6 +40,8 @@ public:
             node, ctx, tables_, hint, allowed,
             horizontal_ ? "a horizontal stabilizer makes drag and lift only; its moments come from r × F (eq. 2.62)"
                         : "a vertical stabilizer makes drag and side force only; its moments come from r × F (eq. 2.62)");
+        uses_alpha_ = coefficients_.uses(CoefficientVariable::Kind::alpha);
+        uses_beta_ = coefficients_.uses(CoefficientVariable::Kind::beta);
         if (!coefficients_.present(lifting))
             node.fail(std::string("a type=\"") + (horizontal_ ? "horizontal" : "vertical") +
                       "\" stabilizer needs a <" + coefficient_element[lifting] + "> coefficient");
@@ -68,7 +70,9 @@ public:
 
     void evaluate(const FlightView& flight, const ComponentIo& io, ForceMoment& out) const override
     {
-        const LocalFlow flow = local_flow(flight, r_ac_);
+        // The horizontal tail's tables see its α through the downwash, the fin's through its β.
+        const LocalFlow flow = local_flow(flight, r_ac_, horizontal_ || uses_alpha_ || flight.want(out_alpha_),
+                                          uses_beta_ || flight.want(out_beta_));
         CoefficientInputs in = coefficient_inputs(flow, flight);
         double downwash = 0.0;
         if (horizontal_) {
@@ -106,6 +110,7 @@ public:
 private:
     bool horizontal_ = true;
     double area_ = 0.0, incidence_ = 0.0, downwash_gradient_ = 0.0;
+    bool uses_alpha_ = false, uses_beta_ = false; // by the coefficients
     Vec3 r_ac_ = Vec3::Zero();
     CoefficientTables tables_;
     CoefficientSet coefficients_;

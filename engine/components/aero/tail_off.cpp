@@ -52,6 +52,10 @@ public:
             require_damping_lengths(half, extra_[s], span_, mac_, "span", "mac");
         }
         require_damping_lengths(node, shared_, span_, mac_, "span", "mac");
+        for (const auto* set : {&shared_, &extra_[0], &extra_[1]}) {
+            uses_alpha_ = uses_alpha_ || set->uses(CoefficientVariable::Kind::alpha);
+            uses_beta_ = uses_beta_ || set->uses(CoefficientVariable::Kind::beta);
+        }
         ground_.read(node, ctx, hint);
         compressibility_.read(node);
 
@@ -83,7 +87,8 @@ public:
 
         out = ForceMoment{};
         for (int s = 0; s < 2; ++s) {
-            const LocalFlow flow = local_flow(flight, r_ac_[s]);
+            const LocalFlow flow = local_flow(flight, r_ac_[s], uses_alpha_ || flight.want(out_[s].alpha),
+                                              uses_beta_ || flight.want(out_[s].beta));
             CoefficientInputs in = coefficient_inputs(flow, flight);
             const double two_v = 2.0 * std::max(flow.angles.airspeed, min_airspeed_);
             in.rate_hat[0] = flight.omg_rel_bas.x() * span_ / two_v;
@@ -116,6 +121,7 @@ private:
         SignalId alpha = 0, beta = 0, airspeed = 0, lift = 0, drag = 0, roll = 0;
     };
     double area_ = 0.0, mac_ = 0.0, span_ = 0.0, min_airspeed_ = 0.1;
+    bool uses_alpha_ = false, uses_beta_ = false; // by the coefficients
     Vec3 r_ac_[2] = {Vec3::Zero(), Vec3::Zero()}; // left, right
     CoefficientTables tables_;
     CoefficientSet shared_;

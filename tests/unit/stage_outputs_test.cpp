@@ -1,0 +1,119 @@
+// RK4 stages 2-4 write only the signals some component reads (FlightView::wanted); the step's first
+// evaluation, the one outputs and events see, writes them all. These tests hold the two halves of that
+// bargain: what is read is always there, and what a step leaves is what a full evaluation gives.
+#include <catch2/catch.hpp>
+
+#include "components/registry.h"
+#include "script/scenario.h"
+#include "sim/simulation.h"
+#include "temp_files.h"
+
+#include <cstring>
+#include <filesystem>
+#include <vector>
+
+using namespace kestrel;
+
+namespace {
+
+// Reads one signal and counts the evaluations that did not want it, and those that wanted a signal
+// nobody reads (the wing's left sideslip), by stage kind.
+struct WantCounts {
+    int read_unwanted = 0;
+    int unread_wanted = 0, unread_unwanted = 0;
+};
+
+class WantProbe final : public Component {
+public:
+    WantProbe(const XmlNode& node, BuildContext& ctx, WantCounts& counts)
+        : Component("want_probe", "probe", ForceGroup::none), counts_(counts)
+    {
+        read_ = ctx.read_signal(node, "aero/wing/left-alpha");
+        unread_ = *ctx.signals().find("aero/wing/left-beta");
+    }
+    void evaluate(const FlightView& flight, const ComponentIo&, ForceMoment&) const override
+    {
+        counts_.read_unwanted += flight.want(read_) ? 0 : 1;
+        (flight.want(unread_) ? counts_.unread_wanted : counts_.unread_unwanted) += 1;
+    }
+
+private:
+    WantCounts& counts_;
+    SignalId read_ = 0, unread_ = 0;
+};
+
+const char* aircraft = R"x(<?xml version="1.0"?>
+<aircraft name="wing and probe">
+  <mass><total unit="kg">1000</total><center_of_mass unit="m">0.1 0 0</center_of_mass>
+    <inertia unit="kg*m2"><ixx>1000</ixx><iyy>1500</iyy><izz>2000</izz></inertia></mass>
+  <components>
+    <tail_off name="wing">
+      <area unit="m2">16</area><mac unit="m">1.5</mac><span unit="m">11</span>
+      <left><aero_center unit="m">0 -2.5 0</aero_center></left>
+      <right><aero_center unit="m">0 2.5 0</aero_center></right>
+      <drag><constant>0.03</constant></drag>
+      <lift><table><breakpoints of="alpha" unit="deg">-10 0 10</breakpoints><values>-0.6 0.2 1.0</values></table></lift>
+      <pitch><constant>-0.05</constant></pitch>
+    </tail_off>
+    <want_probe/>
+  </components>
+</aircraft>
+)x";
+
+} // namespace
+
+TEST_CASE("RK4 stages 2-4 want what a component reads and leave the rest", "[stages]")
+{
+    const test::TempDir dir("stage-outputs");
+    WantCounts counts;
+    Registry registry;
+    register_builtin_components(registry);
+    registry.add(
+        "want_probe",
+        [&counts](const XmlNode& node, BuildContext& ctx) -> std::unique_ptr<Component> {
+            return std::make_unique<WantProbe>(node, ctx, counts);
+        },
+        "test probe of FlightView::wanted");
+    const auto vehicle = load_vehicle(test::write_file(dir.path / "probe.xml", aircraft), registry);
+    Simulation sim(vehicle, Environment{}, 0.01);
+    InitialConditions ic;
+    ic.position = {0.6, -1.2, 1500.0};
+    ic.vel_ned = Vec3(55.0, 3.0, 1.0);
+    ic.rates_bas = Vec3(0.1, 0.05, -0.02);
+    sim.reset(ic);
+    counts = {};
+    for (int i = 0; i < 10; ++i)
+        REQUIRE(sim.step());
+    CHECK(counts.read_unwanted == 0);
+    CHECK(counts.unread_wanted == 10);   // the evaluation that ends each step
+    CHECK(counts.unread_unwanted == 30); // its three later stages
+}
+
+TEST_CASE("after a step every signal is what a full evaluation of the new state gives, bit for bit", "[stages]")
+{
+    for (const char* script : {"scripts/c172/cruise.xml", "scripts/nasa/atmos_06.xml"}) {
+        INFO(script);
+        const Scenario s = load_scenario(std::filesystem::path(KESTREL_SOURCE_DIR) / script);
+        Simulation sim(s.vehicle, s.environment, s.step);
+        sim.reset(s.initial, s.start_time);
+        for (int i = 0; i < 200; ++i)
+            REQUIRE(sim.step());
+        std::vector<double> stepped;
+        for (SignalId id = 0; id < s.vehicle->signals.size(); ++id)
+            stepped.push_back(sim.signal(id));
+
+        Simulation fresh(s.vehicle, s.environment, s.step);
+        fresh.restore(sim.snapshot());
+        fresh.set_state(sim.state()); // evaluates the state again from scratch
+        int differ = 0;
+        for (SignalId id = 0; id < s.vehicle->signals.size(); ++id) {
+            const double v = fresh.signal(id);
+            if (std::memcmp(&v, &stepped[id], sizeof v) != 0) {
+                UNSCOPED_INFO(s.vehicle->signals.info(id).name << ": " << stepped[id] << " after the step, " << v
+                                                               << " evaluated afresh");
+                ++differ;
+            }
+        }
+        CHECK(differ == 0);
+    }
+}
