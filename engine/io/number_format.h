@@ -1,8 +1,9 @@
 // Shortest round-trip text of a double, without locale, allocation or shared mutable state: the
 // fewest significant digits that read back (strtod, std::from_chars) to the same bits, the closest
 // to the value among those (ties to even), as std::to_chars(first, last, v) writes, text for text.
-// The digits come from Schubfach (R. Giulietti, "The Schubfach way to render doubles", 2020), which
-// is proven to give the shortest correctly rounded decimal; it costs well under half of libstdc++'s.
+// The digits come from Dragonbox (J. Jeon, "Dragonbox: A New Floating-Point Binary-to-Decimal
+// Conversion Algorithm", 2020), which is proven to give the shortest correctly rounded decimal with
+// one 64x128-bit product in the common case; it costs well under half of libstdc++'s.
 #pragma once
 
 namespace kestrel {
@@ -20,9 +21,9 @@ char* format_double(char* out, double v);
 
 namespace number_format_detail {
 // Exposed for the tests, which check them against exact arithmetic over the ranges used.
-constexpr int k_min = -324, k_max = 292; // the decimal exponents of the powers table
+constexpr int k_min = -292, k_max = 326; // the decimal exponents of the powers table
 struct Pow10 {
-    unsigned long long hi, lo; // g = hi * 2^63 + lo, with 10^-k = beta * 2^r, 2^125 <= beta < 2^126, g = floor(beta) + 1
+    unsigned long long hi, lo; // phi = hi * 2^64 + lo = ceil(10^k * 2^(127 - E)), E = floor(log2 10^k)
 };
 const Pow10& pow10_entry(int k);
 // floor(q log10 2), floor(log10(3/4 * 2^q)) and floor(e log2 10), by fixed-point multiplication.

@@ -71,6 +71,7 @@ void CsvWriter::create(const std::filesystem::path& final_path)
     buffer_.assign(1 << 16, '\0');
     pos_ = buffer_.data();
     end_ = buffer_.data() + buffer_.size();
+    value_limit_ = end_ - max_value_chars;
     rows_ = 0;
     first_in_row_ = true;
 }

@@ -29,12 +29,13 @@ public:
 
     void value(double v)
     {
-        if (end_ - pos_ < max_value_chars)
+        if (pos_ > value_limit_)
             flush();
+        char* p = pos_; // a local: the comma's store could alias pos_ and force a reload
         if (!first_in_row_)
-            *pos_++ = ',';
+            *p++ = ',';
         first_in_row_ = false;
-        pos_ = format_double(pos_, v);
+        pos_ = format_double(p, v);
     }
     void end_row()
     {
@@ -66,6 +67,7 @@ private:
     std::vector<char> buffer_;
     char* pos_ = nullptr;
     char* end_ = nullptr;
+    char* value_limit_ = nullptr; // end_ - max_value_chars: the last pos_ with room for a value
     bool first_in_row_ = true;
     std::size_t rows_ = 0;
 };

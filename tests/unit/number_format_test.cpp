@@ -1,5 +1,6 @@
 // format_double (engine/io/number_format.h): round trip on millions of doubles, the same text as
-// std::to_chars (shortest), the exact spellings, and the powers of ten rechecked with big integers.
+// std::to_chars (shortest) byte for byte, the exact spellings, the rare turns of Dragonbox, and the
+// powers of ten rechecked with big integers.
 #include "io/number_format.h"
 
 #include <catch2/catch.hpp>
@@ -68,9 +69,8 @@ void trim(Big& a)
         a.pop_back();
 }
 __extension__ typedef unsigned __int128 u128;
-Big big_of(std::uint64_t hi63, std::uint64_t lo63) // hi63 * 2^63 + lo63, both below 2^63
+Big big_of(u128 g)
 {
-    const u128 g = u128(lo63) | u128(hi63) << 63;
     Big a(4, 0);
     for (int i = 0; i < 4; ++i)
         a[std::size_t(i)] = std::uint32_t(g >> (32 * i));
@@ -142,7 +142,19 @@ TEST_CASE("format_double writes the expected text for simple and special values"
     CHECK(text_of(1.2345e-7) == "1.2345e-07");
     CHECK(text_of(123456789012345680000.0) == "123456789012345683968"); // exact digits, as std::to_chars
     CHECK(text_of(9007199254740993.0) == "9007199254740992");
+    CHECK(text_of(9007199254740992.0) == "9007199254740992"); // 2^53 and 2^54
+    CHECK(text_of(18014398509481984.0) == "18014398509481984");
+    CHECK(text_of(123456.0) == "123456");
+    CHECK(text_of(1e15) == "1e+15");
+    CHECK(text_of(1.5e16) == "1.5e+16");
+    CHECK(text_of(1e21) == "1e+21");
+    CHECK(text_of(1e23) == "1e+23");
+    CHECK(text_of(0.001) == "0.001");
+    CHECK(text_of(std::ldexp(1.0, -25)) == "2.9802322387695312e-08"); // 2^52 2^-77: a tie, to even
+    CHECK(text_of(std::ldexp(1.0, 1023)) == "8.98846567431158e+307");
     CHECK(text_of(5e-324) == "5e-324");
+    CHECK(text_of(1.5e-323) == "1.5e-323");
+    CHECK(text_of(2.225073858507201e-308) == "2.225073858507201e-308"); // the largest subnormal
     CHECK(text_of(-DBL_MAX) == "-1.7976931348623157e+308");
     CHECK(text_of(DBL_MIN) == "2.2250738585072014e-308");
     CHECK(text_of(std::nan("")) == "nan");
@@ -197,41 +209,79 @@ TEST_CASE("format_double reads back bit for bit and matches std::to_chars on mil
         check(n + 0.75, t);
         check(double(rng() >> 12 | (std::uint64_t(1) << 51)) + 0.5, t);
     }
-    const double same = double(t.same) / double(t.count);
-    std::printf("format_double: %ld values, %ld round-trip failures, %ld longer than std::to_chars, same text %.6f%%\n",
-                t.count, t.failed_round_trips, t.longer, 100.0 * same);
+    std::printf("format_double: %ld values, %ld round-trip failures, %ld longer than std::to_chars, %ld not its text\n",
+                t.count, t.failed_round_trips, t.longer, t.count - t.same);
     CHECK(t.count > 5000000);
     CHECK(t.failed_round_trips == 0);
     CHECK(t.too_long == 0);
-    CHECK(same >= 0.999);
+    CHECK(t.same == t.count);
+}
+
+TEST_CASE("format_double matches std::to_chars on the rare turns of Dragonbox and at the edges", "[csv]")
+{
+    Tally t;
+    std::mt19937_64 rng(977);
+    const auto from_bits = [](std::uint64_t b) { return std::bit_cast<double>(b); };
+    for (int i = 0; i < 1000000; ++i) { // more random doubles, another seed
+        const double v = from_bits(rng());
+        if (!std::isnan(v))
+            check(v, t);
+    }
+    for (std::uint64_t e = 1; e < 2047; ++e) // every power of two (the shorter interval) and 4 ulps around
+        for (int d = -4; d <= 4; ++d)
+            check(from_bits((e << 52) + std::uint64_t(std::int64_t(d))), t);
+    for (int i = 0; i < 200000; ++i) { // integers near 2^53, 2^54 and 2^55: c odd, z an integer ending in 000
+        check(9007199254740992.0 + double(i - 100000), t);
+        check(18014398509481984.0 + 2.0 * double(i - 100000), t);
+        check(36028797018963968.0 + 4.0 * double(i), t);
+    }
+    for (int i = 1; i <= 300000; ++i) { // small integers and short decimals: ends on multiples, ties
+        check(double(i), t);
+        check(double(i) / 100.0, t);
+        check(double(i) * 1e-7, t);
+        check(double(i) * 1e17, t);
+    }
+    for (std::uint64_t i = 1; i <= 100000; ++i) { // the lowest and the highest subnormals, and random ones
+        check(from_bits(i), t);
+        check(from_bits((std::uint64_t(1) << 52) - i), t);
+        check(from_bits(rng() >> 12), t);
+    }
+    for (int j = -30; j <= 30; ++j) // where fixed gives way to scientific, both sides
+        for (const double m : {1.0, 1.5, 9.5, 12.0, 12.5, 123.0, 1234.5, 98765.0, 123456789.0, 1.2345678901234567})
+            for (const double v : {std::pow(10.0, double(j)) * m, -std::pow(10.0, double(j)) * m}) {
+                check(v, t);
+                check(std::nextafter(v, 0.0), t);
+                check(std::nextafter(v, HUGE_VAL), t);
+            }
+    CHECK(t.count > 3000000);
+    CHECK(t.failed_round_trips == 0);
+    CHECK(t.too_long == 0);
+    CHECK(t.same == t.count);
 }
 
 TEST_CASE("format_double's powers of ten are exact, by big-integer arithmetic", "[csv]")
 {
-    // Entry k: g = floor(10^-k 2^(125 - E)) + 1, E = floor(log2 10^-k), so 2^125 < g <= 2^126. Checked
-    // without division as (g - 1) D <= N < g D, with 10^-k 2^(125 - E) = N / D in integers.
+    // Entry k: phi = ceil(10^k 2^(127 - E)), E = floor(log2 10^k), so 2^127 <= phi < 2^128. Checked
+    // without division as (phi - 1) D < N <= phi D, with 10^k 2^(127 - E) = N / D in integers.
     for (int k = nf::k_min; k <= nf::k_max; ++k) {
         const auto& entry = nf::pow10_entry(k);
-        const int e = nf::floor_log2_pow10(-k);
+        const int e = nf::floor_log2_pow10(k);
         Big n, d;
-        if (k <= 0) {
-            n = mul(pow_big(10, -k), 125 - e >= 0 ? pow2(125 - e) : Big{1});
-            d = 125 - e >= 0 ? Big{1} : pow2(e - 125);
+        if (k >= 0) {
+            n = mul(pow_big(10, k), 127 - e >= 0 ? pow2(127 - e) : Big{1});
+            d = 127 - e >= 0 ? Big{1} : pow2(e - 127);
         } else {
-            n = pow2(125 - e);
-            d = pow_big(10, k);
+            n = pow2(127 - e);
+            d = pow_big(10, -k);
         }
-        // E really is floor(log2 10^-k): 2^E <= 10^-k < 2^(E+1), i.e. 2^125 D <= N < 2^126 D.
+        // E really is floor(log2 10^k): 2^E <= 10^k < 2^(E+1), i.e. 2^127 D <= N < 2^128 D.
         INFO("k = " << k);
-        REQUIRE(compare(mul(pow2(125), d), n) <= 0);
-        REQUIRE(compare(n, mul(pow2(126), d)) < 0);
-        REQUIRE(entry.hi < (std::uint64_t(1) << 63));
-        REQUIRE(entry.lo < (std::uint64_t(1) << 63));
-        const Big g = big_of(entry.hi, entry.lo);
-        REQUIRE(entry.lo > 0); // g - 1 below without borrowing through the high part
-        const Big g_minus_1 = big_of(entry.hi, entry.lo - 1);
-        REQUIRE(compare(mul(g_minus_1, d), n) <= 0);
-        REQUIRE(compare(n, mul(g, d)) < 0);
+        REQUIRE(compare(mul(pow2(127), d), n) <= 0);
+        REQUIRE(compare(n, mul(pow2(128), d)) < 0);
+        const u128 phi = u128(entry.hi) << 64 | entry.lo;
+        REQUIRE(entry.hi >> 63 == 1);
+        REQUIRE(compare(mul(big_of(phi - 1), d), n) < 0);
+        REQUIRE(compare(n, mul(big_of(phi), d)) <= 0);
     }
 }
 
@@ -242,8 +292,17 @@ TEST_CASE("format_double's fixed-point logarithms are exact over the exponents t
         REQUIRE(nf::floor_log10_pow2(q) == int(std::floor(q * std::log10(2.0L))));
         REQUIRE(nf::floor_log10_three_quarters_pow2(q) == int(std::floor(q * std::log10(2.0L) + std::log10(0.75L))));
     }
-    for (int e = -nf::k_max; e <= -nf::k_min; ++e) {
+    for (int e = nf::k_min; e <= nf::k_max; ++e) {
         INFO("e = " << e);
         REQUIRE(nf::floor_log2_pow10(e) == int(std::floor(e * std::log2(10.0L))));
+    }
+    // The table holds every power asked for: 10^(2 - floor(q log10 2)) for the symmetric intervals of
+    // the normal and subnormal doubles, 10^-floor(log10(3/4 2^q)) for the shorter ones.
+    for (int q = -1074; q <= 971; ++q) {
+        INFO("q = " << q);
+        REQUIRE(2 - nf::floor_log10_pow2(q) >= nf::k_min);
+        REQUIRE(2 - nf::floor_log10_pow2(q) <= nf::k_max);
+        REQUIRE(-nf::floor_log10_three_quarters_pow2(q) >= nf::k_min);
+        REQUIRE(-nf::floor_log10_three_quarters_pow2(q) <= nf::k_max);
     }
 }
