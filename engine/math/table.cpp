@@ -110,6 +110,14 @@ double Table1D::lookup(double x, TableHint& hint) const noexcept
     return lerp(y_[b.lo], y_[b.hi], b.t);
 }
 
+Table1D::Point Table1D::locate_slow(double x, TableHint& hint) const noexcept
+{
+    if (std::isnan(x))
+        return {0, 0, k_nan};
+    const Bracket b = bracket(x_, x, hint);
+    return {static_cast<TableHint>(b.lo), static_cast<TableHint>(b.hi), b.t};
+}
+
 Table2D::Table2D(std::vector<double> x, std::vector<double> y, std::vector<double> values)
     : x_(std::move(x)), y_(std::move(y)), v_(std::move(values))
 {

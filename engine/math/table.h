@@ -51,12 +51,29 @@ public:
         return lookup(x, hint);
     }
 
+    // Where x falls: the entries to interpolate between and the weight; operator() is at(locate()), to
+    // the bit. Tables on the same breakpoints may share one locate (a NaN x gives a NaN weight).
+    struct Point { // trivial, so that an array of them costs nothing until filled
+        TableHint lo, hi;
+        double t;
+    };
+    Point locate(double x, TableHint& hint) const noexcept
+    {
+        using namespace table_detail;
+        const TableHint i = hint;
+        if (in_interval(x_, i, x))
+            return {i, i + 1, weight(x_, i, x)};
+        return locate_slow(x, hint);
+    }
+    double at(const Point& p) const noexcept { return table_detail::lerp(y_[p.lo], y_[p.hi], p.t); }
+
     const std::vector<double>& x() const noexcept { return x_; }
     const std::vector<double>& y() const noexcept { return y_; }
     std::size_t size() const noexcept { return x_.size(); }
 
 private:
     double lookup(double x, TableHint& hint) const noexcept;
+    Point locate_slow(double x, TableHint& hint) const noexcept;
 
     std::vector<double> x_, y_;
 };

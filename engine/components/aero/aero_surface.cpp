@@ -28,8 +28,8 @@ CoefficientSet read_coefficient_set(const XmlNode& node, BuildContext& ctx, Coef
         if (!(allowed & (1u << i)))
             element->fail(std::string("<") + coefficient_element[i] + "> is not allowed here: " + why_not);
         set.c[i] = read_coefficient(*element, ctx, tables, next_hint);
-        set.present_index[set.present_count++] = static_cast<std::uint8_t>(i);
     }
+    set.program = CoefficientProgram(set.c, tables);
     return set;
 }
 

@@ -12,6 +12,7 @@
 
 #include "components/aero/air_angles.h"
 #include "components/aero/coefficient.h"
+#include "components/aero/coefficient_program.h"
 #include "components/component.h"
 
 #include <algorithm>
@@ -27,9 +28,6 @@ inline constexpr const char* coefficient_element[6] = {"drag", "side", "lift", "
 
 struct CoefficientSet {
     Coefficient c[6];
-    // The indices of the present coefficients, in order (set by read_coefficient_set).
-    std::uint8_t present_index[6] = {};
-    int present_count = 0;
     bool present(int i) const { return !c[i].empty(); }
     bool any_moment() const { return present(c_roll) || present(c_pitch) || present(c_yaw); }
     // True if a present coefficient has a term of that variable (α or β, for the angles to compute).
@@ -42,13 +40,11 @@ struct CoefficientSet {
     }
     // True if any coefficient has a <damping rate="…"> term on that rate axis (0 p, 1 q, 2 r).
     bool damps(int rate_axis) const;
+    CoefficientProgram program; // the terms of all six, compiled (set by read_coefficient_set)
     // Adds each present coefficient to out[i].
     void add_to(const CoefficientInputs& in, const CoefficientTables& tables, TableHint* hints, double out[6]) const
     {
-        for (int k = 0; k < present_count; ++k) {
-            const int i = present_index[k];
-            out[i] += c[i].evaluate(in, tables, hints);
-        }
+        program.add_to(in, tables, hints, out);
     }
 };
 

@@ -1,0 +1,104 @@
+// The compiled coefficients of a surface (CoefficientProgram) give what the terms give summed one
+// coefficient at a time, and a shared table axis gives what each table's own search gives.
+#include <catch2/catch.hpp>
+
+#include "components/aero/coefficient_program.h"
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+
+using namespace kestrel;
+
+namespace {
+
+CoefficientTerm table1(std::uint32_t table, std::uint32_t hint, CoefficientVariable::Kind of)
+{
+    CoefficientTerm t;
+    t.kind = CoefficientTerm::Kind::table1;
+    t.table = table;
+    t.hint = hint;
+    t.vars[0].kind = of;
+    return t;
+}
+
+} // namespace
+
+TEST_CASE("a table's locate and at give its lookup to the bit, ends, NaN and stale hints included", "[table]")
+{
+    const Table1D t({-10.0, -2.0, 0.0, 1.5, 4.0, 30.0}, {3.0, -1.0, 0.25, 2.0, 2.5, -7.0});
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> q(-40.0, 40.0);
+    TableHint h1 = 0, h2 = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const double x = i % 97 == 0 ? std::numeric_limits<double>::quiet_NaN() : i % 89 == 0 ? 1.5 : q(rng);
+        if (i % 13 == 0)
+            h2 = static_cast<TableHint>(i % 11); // a hint left by another query, even out of range
+        const double a = t(x, h1), b = t.at(t.locate(x, h2));
+        REQUIRE(std::memcmp(&a, &b, sizeof a) == 0);
+    }
+}
+
+TEST_CASE("compiled coefficients equal the terms summed per coefficient, with shared axes and zero multipliers",
+          "[aero]")
+{
+    CoefficientTables tables;
+    const std::vector<double> alpha_x{-0.5, -0.1, 0.0, 0.1, 0.2, 0.3, 0.6};
+    tables.t1.emplace_back(alpha_x, std::vector<double>{0.9, 0.05, 0.02, 0.03, 0.06, 0.12, 1.1});   // drag
+    tables.t1.emplace_back(alpha_x, std::vector<double>{-0.8, -0.3, 0.2, 0.7, 1.2, 1.5, 0.9});     // lift
+    tables.t1.emplace_back(std::vector<double>{-0.5, 0.0, 0.6}, std::vector<double>{0.4, 0.8, 0.1}); // flaps, own axis
+    tables.t1.emplace_back(alpha_x, std::vector<double>{0.1, 0.0, -0.02, -0.05, -0.07, -0.08, -0.3}); // pitch
+    tables.t2.emplace_back(std::vector<double>{-0.3, 0.3}, std::vector<double>{0.0, 0.3},
+                           std::vector<double>{0.01, 0.02, 0.03, 0.05});
+
+    double signals[2] = {0.0, 0.35}; // [0] flaps, [1] elevator
+    Coefficient c[6];
+    c[0].terms = {table1(0, 0, CoefficientVariable::Kind::alpha)};
+    CoefficientTerm drag_flaps = table1(2, 1, CoefficientVariable::Kind::alpha);
+    drag_flaps.multiplied = true;
+    drag_flaps.factor.kind = CoefficientVariable::Kind::signal;
+    drag_flaps.factor.signal = 0;
+    c[0].terms.push_back(drag_flaps);
+    CoefficientTerm t2;
+    t2.kind = CoefficientTerm::Kind::table2;
+    t2.vars[0].kind = CoefficientVariable::Kind::alpha;
+    t2.vars[1].kind = CoefficientVariable::Kind::mach;
+    t2.hint = 2;
+    c[0].terms.push_back(t2);
+    c[2].terms = {table1(1, 4, CoefficientVariable::Kind::alpha)};
+    CoefficientTerm elevator;
+    elevator.kind = CoefficientTerm::Kind::derivative;
+    elevator.gain = 3.2;
+    elevator.vars[0].kind = CoefficientVariable::Kind::signal;
+    elevator.vars[0].signal = 1;
+    c[2].terms.push_back(elevator);
+    CoefficientTerm constant;
+    constant.gain = -0.04;
+    CoefficientTerm damping;
+    damping.kind = CoefficientTerm::Kind::damping;
+    damping.rate_axis = 1;
+    damping.gain = -12.0;
+    c[4].terms = {constant, table1(3, 5, CoefficientVariable::Kind::alpha), damping};
+
+    const CoefficientProgram program(c, tables);
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> a(-0.7, 0.7), m(0.0, 0.4), r(-0.02, 0.02);
+    std::vector<TableHint> hints_program(8, 0), hints_terms(8, 0);
+    for (int i = 0; i < 5000; ++i) {
+        CoefficientInputs in;
+        in.alpha = a(rng);
+        in.mach = m(rng);
+        in.rate_hat[1] = r(rng);
+        signals[0] = i % 3 == 0 ? 0.0 : 0.3; // flaps up a third of the time
+        in.signals = signals;
+        double out[6] = {}, want[6] = {};
+        program.add_to(in, tables, hints_program.data(), out);
+        for (int k = 0; k < 6; ++k)
+            want[k] = c[k].empty() ? 0.0 : c[k].evaluate(in, tables, hints_terms.data());
+        for (int k = 0; k < 6; ++k) {
+            INFO("coefficient " << k << " at alpha " << in.alpha);
+            REQUIRE(out[k] == Approx(want[k]).margin(1e-15));
+        }
+    }
+}
