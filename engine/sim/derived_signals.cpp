@@ -38,6 +38,7 @@ DerivedInputs derived_inputs(const Environment& env, const double* x, TableHint*
     in.geo = frame.geo;
     in.ecef2ned = frame.ecef2ned;
     in.wind_ned = env.wind.calm() ? Vec3::Zero() : env.wind.wind_ned(in.geo.h, wind_hints);
+    in.ned2bas = in.ecef2bas * in.ecef2ned.transpose();
     return in;
 }
 
@@ -70,7 +71,7 @@ void write_derived_signals(const CoreSignals& cs, const Environment& env, const 
         sig[cs.ground_speed] = std::hypot(vel_ned.x(), vel_ned.y());
     }
     if (groups & derived::attitude) {
-        const EulerAngles euler = dcm_to_euler(in.ecef2bas * in.ecef2ned.transpose());
+        const EulerAngles euler = dcm_to_euler(in.ned2bas);
         sig[cs.roll] = euler.roll;
         sig[cs.pitch] = euler.pitch;
         sig[cs.yaw] = euler.yaw;

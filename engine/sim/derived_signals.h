@@ -37,6 +37,7 @@ struct DerivedInputs {
     Geodetic geo;
     Mat3 ecef2ned;
     Vec3 wind_ned;
+    Mat3 ned2bas; // ecef2bas · ecef2ned^T, as the stage has it already
 };
 
 // From a state vector. `wind_hints`: the three table hints of the wind profile.

@@ -153,9 +153,11 @@ void Simulation::check_vehicle_limits()
     if (limits.empty())
         return;
     const CoreSignals& cs = vehicle_->core;
-    const double cas = limits.max_calibrated_airspeed
-                           ? calibrated_airspeed(signals_[cs.mach], signals_[cs.pressure])
-                           : 0.0;
+    // The evaluation wrote the calibrated airspeed already when a component reads it (the same value).
+    const bool cas_written = (vehicle_->derived_stage_groups & derived::air_data) != 0;
+    const double cas = !limits.max_calibrated_airspeed ? 0.0
+                       : cas_written                   ? signals_[cs.calibrated_airspeed]
+                                                       : calibrated_airspeed(signals_[cs.mach], signals_[cs.pressure]);
     limit_check_ = check_limits(limits, last_ground_up_bas_, last_ground_distance_, cas, signals_[cs.load_factor[2]]);
     signals_[cs.limit_contact] = limit_check_.contact_point >= 0 ? 1.0 : 0.0;
     signals_[cs.limit_overspeed] = limit_check_.overspeed ? 1.0 : 0.0;
@@ -297,7 +299,7 @@ void Simulation::evaluate(const double* x, double* xdot, double t, bool later_st
     if (vehicle_->derived_in_stage) {
         // What the components read, from what this evaluation has computed already: the values are those
         // derived_inputs() would give from the state.
-        const DerivedInputs in{r_ecef, ecef2bas, vel_bas, geo, frame.ecef2ned, wind_ned};
+        const DerivedInputs in{r_ecef, ecef2bas, vel_bas, geo, frame.ecef2ned, wind_ned, view.ned2bas};
         write_derived_signals(cs, env_, in, vehicle_->derived_stage_groups, sig);
     }
 
