@@ -15,7 +15,7 @@ option(KESTREL_BUILD_TESTS "Build the test suite" ON)
 option(KESTREL_FUZZ "Build the libFuzzer target of the loaders (needs clang)" OFF)
 option(KESTREL_TSAN "Build with ThreadSanitizer" OFF)
 # Portable by default (x86-64 baseline, SSE2): the same binary and the same bits on every machine.
-# A CPU level such as x86-64-v3 (AVX2) or native runs a step in about a fifth fewer instructions
+# A CPU level such as x86-64-v3 (AVX2) or native runs a step in a tenth to a fifth fewer instructions
 # (README, Performance); results may then differ in the last bits from the portable build's.
 set(KESTREL_MARCH "" CACHE STRING "Target CPU for -march (empty: the compiler's portable default)")
 # ThreadSanitizer's runtime cannot share a process with AddressSanitizer's.
