@@ -55,6 +55,14 @@ constexpr double H_min = Atm::geopotential_from_geometric(Atm::min_geometric_hei
 constexpr double H_max = Atm::geopotential_from_geometric(Atm::max_geometric_height);
 constexpr double H_mw_start = Atm::geopotential_from_geometric(mw_ratio_z0);
 
+// The geopotential height of geometric h, both clamped to the table's range.
+double clamped_geopotential(double h)
+{
+    return std::clamp(Atm::geopotential_from_geometric(std::clamp(h, Atm::min_geometric_height,
+                                                                  Atm::max_geometric_height)),
+                      H_min, H_max);
+}
+
 // Index of the layer holding H; layers[0] extends below 0 and the last above 84.852 km. Searched
 // from the ground up: aircraft fly in the first layer or two.
 int layer_index(double H)
@@ -109,8 +117,7 @@ StandardAtmosphere1976::StandardAtmosphere1976(double temperature_offset)
 
 AirState StandardAtmosphere1976::at_geometric_height(double h) const
 {
-    return at_geopotential_height(geopotential_from_geometric(std::clamp(h, min_geometric_height,
-                                                                         max_geometric_height)));
+    return at_geopotential_height(clamped_geopotential(h));
 }
 
 AirState StandardAtmosphere1976::at_geopotential_height(double H) const
@@ -123,15 +130,13 @@ AirState StandardAtmosphere1976::at_geopotential_height(double H) const
 
 AirAnchor StandardAtmosphere1976::anchor(double h, double pressure) const
 {
-    const double H = std::clamp(geopotential_from_geometric(std::clamp(h, min_geometric_height,
-                                                                       max_geometric_height)), H_min, H_max);
+    const double H = clamped_geopotential(h);
     return {H, pressure, layer_index(H)};
 }
 
 AirState StandardAtmosphere1976::at_geometric_height_near(double h, const AirAnchor& anchor) const
 {
-    const double H = std::clamp(geopotential_from_geometric(std::clamp(h, min_geometric_height,
-                                                                       max_geometric_height)), H_min, H_max);
+    const double H = clamped_geopotential(h);
     if (anchor.layer < 0)
         return at_geopotential_height(H);
     const auto j = static_cast<std::size_t>(anchor.layer);

@@ -79,9 +79,6 @@ Simulation::Simulation(std::shared_ptr<const Vehicle> vehicle, Environment envir
                                  cs.q_inertial, cs.r_inertial});
     later_writes_.air = read({cs.temperature, cs.pressure, cs.density, cs.speed_of_sound, cs.dynamic_viscosity,
                               cs.kinematic_viscosity, cs.true_airspeed, cs.mach, cs.dynamic_pressure});
-    later_writes_.loads = read({cs.aero_force[0], cs.aero_force[1], cs.aero_force[2], cs.aero_moment[0],
-                                cs.aero_moment[1], cs.aero_moment[2], cs.load_factor[0], cs.load_factor[1],
-                                cs.load_factor[2], cs.gravity});
 }
 
 std::string Simulation::state_name(std::size_t i) const
@@ -272,7 +269,7 @@ void Simulation::evaluate(const double* x, double* xdot, double t, bool later_st
     view.signals = sig;
     view.wanted = later_stage ? vehicle_->read_by_components.data() : vehicle_->every_signal.data();
     const bool motion = !later_stage || later_writes_.motion, air_data = !later_stage || later_writes_.air;
-    const bool loads = !later_stage || later_writes_.loads;
+    const bool loads = !later_stage;
 
     sig[cs.time] = t;
     if (motion) {

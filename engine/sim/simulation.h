@@ -134,9 +134,10 @@ private:
     LimitCheck limit_check_;
     AirAnchor air_anchor_; // the air at the step's start, for its later stages
     // The core signals RK4 stages 2-4 write, by family: only those some component reads (see
-    // FlightView::wanted); the step's first evaluation writes them all.
+    // FlightView::wanted); the step's first evaluation writes them all. The load totals are never read
+    // by components (the loader refuses them), so those stages never write them.
     struct CoreWrites {
-        bool motion = true, air = true, loads = true;
+        bool motion = true, air = true;
     } later_writes_;
 };
 
