@@ -110,6 +110,12 @@ public:
     // outputs at every RK4 stage of a step, so it is evaluated once per step (see step_constant).
     virtual bool pure() const { return false; }
 
+    // A signal map: outputs from signals, discrete states and table hints alone (control laws, control
+    // channels, point masses), with no FlightView, no continuous state and no force. The stage loop calls
+    // evaluate_signals for these directly, with no view or force to build and no force to add up.
+    virtual bool maps_signals() const { return false; }
+    virtual void evaluate_signals(double* /*signals*/, const double* /*z*/, TableHint* /*hints*/) const {}
+
     // Writes the component's continuous states at the start of a run (zero unless overridden).
     virtual void initial_state(double* x) const
     {
@@ -125,6 +131,7 @@ public:
     std::uint32_t state_offset = 0, state_count = 0;
     std::uint32_t hint_offset = 0, hint_count = 0;
     std::uint32_t discrete_offset = 0, discrete_count = 0;
+    SignalId output_offset = 0, output_count = 0; // the signals it declared, consecutive
     bool step_constant = false; // pure() and every signal it reads is constant over a step
 
 protected:

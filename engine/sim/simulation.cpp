@@ -60,12 +60,20 @@ Simulation::Simulation(std::shared_ptr<const Vehicle> vehicle, Environment envir
     for (SignalId id = 0; id < vehicle_->signals.size(); ++id)
         if (vehicle_->signals.info(id).access == SignalAccess::input)
             inputs_.push_back(id);
-    for (const auto& c : vehicle_->components)
-        slots_.push_back({c.get(), static_cast<std::uint32_t>(rigid::count + c->state_offset), c->discrete_offset,
-                          hints_.data() + c->hint_offset, c->group(), c->step_constant});
-    for (const Slot& slot : slots_)
-        if (slot.component->has_mass())
-            mass_slots_.push_back(&slot);
+    for (const auto& c : vehicle_->components) {
+        const Slot slot{c.get(), static_cast<std::uint32_t>(rigid::count + c->state_offset), c->discrete_offset,
+                        hints_.data() + c->hint_offset, c->group(), c->maps_signals()};
+        const bool makes_something = c->group() != ForceGroup::none || c->state_count > 0;
+        bool output_read = false;
+        for (SignalId id = c->output_offset; id < c->output_offset + c->output_count; ++id)
+            output_read = output_read || vehicle_->read_by_components[id] != 0;
+        if (makes_something || c->output_count > 0)
+            slots_.push_back(slot);
+        if (!c->step_constant && (makes_something || output_read))
+            later_slots_.push_back(slot);
+        if (c->has_mass())
+            mass_components_.push_back({c.get(), slot.state_offset});
+    }
     base_mass_ = mass_about_origin(vehicle_->mass);
 
     const CoreSignals& cs = vehicle_->core;
@@ -167,8 +175,8 @@ void Simulation::update_mass()
     const CoreSignals& cs = vehicle_->core;
     if (vehicle_->variable_mass) {
         MassSum sum = base_mass_;
-        for (const Slot* c : mass_slots_)
-            c->component->add_mass(x_.data() + c->state_offset, signals_.data(), sum);
+        for (const auto& [component, state_offset] : mass_components_)
+            component->add_mass(x_.data() + state_offset, signals_.data(), sum);
         mass_ = MassModel(sum);
     }
     signals_[cs.mass] = mass_.mass;
@@ -305,9 +313,11 @@ void Simulation::evaluate(const double* x, double* xdot, double t, bool later_st
     Vec3 aero_for_bas = Vec3::Zero(), aero_mom_bas = Vec3::Zero();
     ForceMoment unused; // what components that make no force are handed
     const double* z = z_.data();
-    for (const Slot& c : slots_) {
-        if (later_stage && c.step_constant)
-            continue; // its inputs have not changed since the step's first evaluation, nor its outputs
+    for (const Slot& c : later_stage ? later_slots_ : slots_) {
+        if (c.maps_signals) {
+            c.component->evaluate_signals(sig, z + c.discrete_offset, c.hints);
+            continue;
+        }
         const ComponentIo io{x + c.state_offset, xdot + c.state_offset, c.hints, z + c.discrete_offset, sig};
         if (c.group == ForceGroup::none) {
             c.component->evaluate(view, io, unused);

@@ -119,10 +119,16 @@ private:
         std::uint32_t discrete_offset; // into z
         TableHint* hints;              // its own, in hints_ (which never moves)
         ForceGroup group;
-        bool step_constant;            // evaluated only with the step's first derivative
+        bool maps_signals;             // Component::maps_signals: called through evaluate_signals
     };
-    std::vector<Slot> slots_;
-    std::vector<const Slot*> mass_slots_; // the components that carry mass
+    // Every component with work to do, for a step's first evaluation; and those RK4 stages 2-4 need:
+    // not the step-constant ones, nor those with no force, state or output a component reads.
+    std::vector<Slot> slots_, later_slots_;
+    struct MassComponent {
+        const Component* component;
+        std::uint32_t state_offset;
+    };
+    std::vector<MassComponent> mass_components_; // the components that carry mass
     MassSum base_mass_;                   // the rigid body's own, about O
     Vec3 ground_anchor_ecef_ = Vec3::Zero(); // a point of sloped ground
     Vec3 ground_up_ecef_ = Vec3::Zero();     // its upward normal

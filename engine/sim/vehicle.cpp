@@ -86,6 +86,8 @@ std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, c
             component->hint_count = ctx.hint_count() - hints_before;
             component->discrete_offset = discrete_before;
             component->discrete_count = ctx.discrete_count() - discrete_before;
+            component->output_offset = static_cast<SignalId>(signals_before);
+            component->output_count = static_cast<SignalId>(vehicle->signals.size() - signals_before);
             // Constant over a step: inputs, and the outputs of pure components that read only those.
             constant_signal.resize(vehicle->signals.size(), false);
             for (SignalId id = 0; id < signals_before; ++id)

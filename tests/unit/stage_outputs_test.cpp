@@ -25,14 +25,16 @@ struct WantCounts {
 
 class WantProbe final : public Component {
 public:
+    // A force component (of zero force), so that every stage evaluates it.
     WantProbe(const XmlNode& node, BuildContext& ctx, WantCounts& counts)
-        : Component("want_probe", "probe", ForceGroup::none), counts_(counts)
+        : Component("want_probe", "probe", ForceGroup::other), counts_(counts)
     {
         read_ = ctx.read_signal(node, "aero/wing/left-alpha");
         unread_ = *ctx.signals().find("aero/wing/left-beta");
     }
-    void evaluate(const FlightView& flight, const ComponentIo&, ForceMoment&) const override
+    void evaluate(const FlightView& flight, const ComponentIo&, ForceMoment& out) const override
     {
+        out = ForceMoment{};
         counts_.read_unwanted += flight.want(read_) ? 0 : 1;
         (flight.want(unread_) ? counts_.unread_wanted : counts_.unread_unwanted) += 1;
     }
@@ -60,7 +62,63 @@ const char* aircraft = R"x(<?xml version="1.0"?>
 </aircraft>
 )x";
 
+// A control law with one output: counts its evaluations.
+class CallProbe final : public Component {
+public:
+    CallProbe(const XmlNode& node, BuildContext& ctx, int& calls)
+        : Component("call_probe", node.attribute("name").value_or("call"), ForceGroup::none), calls_(calls)
+    {
+        in_ = ctx.read_signal(node, node.attribute("input").value_or("velocity/u"));
+        out_ = ctx.add_output(node, "probe/" + name(), dim::none, "test output");
+    }
+    void evaluate(const FlightView&, const ComponentIo& io, ForceMoment&) const override
+    {
+        ++calls_;
+        io.signals[out_] = io.signals[in_];
+    }
+
+private:
+    int& calls_;
+    SignalId in_ = 0, out_ = 0;
+};
+
+// The evaluations of the probes in RK4 stages 2-4 over ten steps.
+int later_calls(const char* components, int probes)
+{
+    const test::TempDir dir("stage-calls");
+    int calls = 0;
+    Registry registry;
+    register_builtin_components(registry);
+    registry.add(
+        "call_probe",
+        [&calls](const XmlNode& node, BuildContext& ctx) -> std::unique_ptr<Component> {
+            return std::make_unique<CallProbe>(node, ctx, calls);
+        },
+        "test probe counting evaluations");
+    const std::string xml = std::string(R"(<?xml version="1.0"?><aircraft name="calls"><mass><total unit="kg">10</total>
+      <inertia unit="kg*m2"><ixx>1</ixx><iyy>1</iyy><izz>1</izz></inertia></mass><components>)") +
+                            components + "</components></aircraft>";
+    const auto vehicle = load_vehicle(test::write_file(dir.path / "calls.xml", xml), registry);
+    Simulation sim(vehicle, Environment{}, 0.01);
+    InitialConditions ic;
+    ic.position = {0.6, -1.2, 1500.0};
+    ic.vel_ned = Vec3(55.0, 3.0, 1.0);
+    sim.reset(ic);
+    calls = 0;
+    for (int i = 0; i < 10; ++i)
+        if (!sim.step())
+            return -1;
+    return calls - 10 * probes; // less the evaluation that ends each step
+}
+
 } // namespace
+
+TEST_CASE("RK4 stages 2-4 skip a control law whose output no component reads", "[stages]")
+{
+    CHECK(later_calls(R"(<call_probe name="a"/>)", 1) == 0);
+    // Read by the next one, a runs at every stage; b, unread, still only at each step's end.
+    CHECK(later_calls(R"(<call_probe name="a"/><call_probe name="b" input="probe/a"/>)", 2) == 30);
+}
 
 TEST_CASE("RK4 stages 2-4 want what a component reads and leave the rest", "[stages]")
 {

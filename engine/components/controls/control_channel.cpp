@@ -45,9 +45,14 @@ public:
                                                                     " mapped by its table (clamped at the ends)");
     }
 
-    void evaluate(const FlightView& flight, const ComponentIo& io, ForceMoment&) const override
+    void evaluate(const FlightView&, const ComponentIo& io, ForceMoment&) const override
     {
-        io.signals[output_] = map_(flight.signals[input_], io.hints[0]);
+        evaluate_signals(io.signals, io.z, io.hints);
+    }
+    bool maps_signals() const override { return true; }
+    void evaluate_signals(double* signals, const double*, TableHint* hints) const override
+    {
+        signals[output_] = map_(signals[input_], hints[0]);
     }
     bool pure() const override { return true; }
 

@@ -36,9 +36,9 @@ public:
         z[1] = start_ == Start::zero ? 1.0 : 0.0;
     }
 
-    void evaluate(const FlightView&, const ComponentIo& io, ForceMoment&) const override
+    void evaluate_signals(double* signals, const double* z, TableHint* /*hints*/) const override
     {
-        io.signals[out_] = io.z[1] != 0.0 ? io.z[0] : limits_.clamp(io.signals[in_]);
+        signals[out_] = z[1] != 0.0 ? z[0] : limits_.clamp(signals[in_]);
     }
 
     void update_discrete(double dt, const double* z, double* z_next, const double* signals) const override

@@ -14,9 +14,9 @@ public:
     {
         k_ = r.node().child_quantity("gain", dim::none);
     }
-    void evaluate(const FlightView&, const ComponentIo& io, ForceMoment&) const override
+    void evaluate_signals(double* signals, const double* /*z*/, TableHint* /*hints*/) const override
     {
-        io.signals[out_] = k_ * io.signals[in_];
+        signals[out_] = k_ * signals[in_];
     }
 
 private:
@@ -39,12 +39,12 @@ public:
         }
         bias_ = r.node().optional_child_quantity("bias", r.dim(), r.unit()).value_or(0.0);
     }
-    void evaluate(const FlightView&, const ComponentIo& io, ForceMoment&) const override
+    void evaluate_signals(double* signals, const double* /*z*/, TableHint* /*hints*/) const override
     {
         double y = bias_;
         for (const auto& t : terms_)
-            y += t.weight * io.signals[t.id];
-        io.signals[out_] = y;
+            y += t.weight * signals[t.id];
+        signals[out_] = y;
     }
 
 private:
@@ -71,12 +71,12 @@ public:
                           "] but the output is " + describe(r.dim()) + "; set unit=\"…\" to a unit of " + describe(d));
         k_ = r.number("gain", 1.0);
     }
-    void evaluate(const FlightView&, const ComponentIo& io, ForceMoment&) const override
+    void evaluate_signals(double* signals, const double* /*z*/, TableHint* /*hints*/) const override
     {
         double y = k_;
         for (SignalId id : ids_)
-            y *= io.signals[id];
-        io.signals[out_] = y;
+            y *= signals[id];
+        signals[out_] = y;
     }
 
 private:
@@ -92,9 +92,9 @@ public:
         if (!limits_.any())
             r.node().fail("a <limiter> needs <min>, <max> or both");
     }
-    void evaluate(const FlightView&, const ComponentIo& io, ForceMoment&) const override
+    void evaluate_signals(double* signals, const double* /*z*/, TableHint* /*hints*/) const override
     {
-        io.signals[out_] = limits_.clamp(io.signals[in_]);
+        signals[out_] = limits_.clamp(signals[in_]);
     }
 
 private:
@@ -113,11 +113,11 @@ public:
             w.fail("<width> must not be negative");
         k_ = r.number("gain", 1.0);
     }
-    void evaluate(const FlightView&, const ComponentIo& io, ForceMoment&) const override
+    void evaluate_signals(double* signals, const double* /*z*/, TableHint* /*hints*/) const override
     {
-        const double u = io.signals[in_];
+        const double u = signals[in_];
         const double y = u > half_ ? u - half_ : (u < -half_ ? u + half_ : 0.0);
-        io.signals[out_] = k_ * y;
+        signals[out_] = k_ * y;
     }
 
 private:

@@ -42,11 +42,11 @@ public:
         z[1] = start_ == Start::zero ? 1.0 : 0.0;
     }
 
-    void evaluate(const FlightView&, const ComponentIo& io, ForceMoment&) const override
+    void evaluate_signals(double* signals, const double* z, TableHint* /*hints*/) const override
     {
-        const double u = io.signals[in_];
+        const double u = signals[in_];
         // Until the first step is taken, a filter that starts settled sits on its input.
-        const double x = io.z[1] != 0.0 ? io.z[0] : u;
+        const double x = z[1] != 0.0 ? z[0] : u;
         double y = x;
         switch (shape_) {
         case Shape::lag:
@@ -54,7 +54,7 @@ public:
         case Shape::lead_lag: y = feedthrough_ * u + (1.0 - feedthrough_) * x; break;
         case Shape::washout: y = u - x; break;
         }
-        io.signals[out_] = y;
+        signals[out_] = y;
     }
 
     void update_discrete(double dt, const double* z, double* z_next, const double* signals) const override

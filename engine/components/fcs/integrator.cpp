@@ -27,9 +27,9 @@ public:
 
     void initial_discrete(double* z) const override { z[0] = initial_; }
 
-    void evaluate(const FlightView&, const ComponentIo& io, ForceMoment&) const override
+    void evaluate_signals(double* signals, const double* z, TableHint* /*hints*/) const override
     {
-        io.signals[out_] = resetting(io.signals) ? limits_.clamp(0.0) : io.z[0];
+        signals[out_] = resetting(signals) ? limits_.clamp(0.0) : z[0];
     }
 
     void update_discrete(double dt, const double* z, double* z_next, const double* signals) const override

@@ -52,10 +52,10 @@ public:
 
     void initial_discrete(double* z) const override { z[0] = z[1] = z[2] = 0.0; }
 
-    void evaluate(const FlightView&, const ComponentIo& io, ForceMoment&) const override
+    void evaluate_signals(double* signals, const double* z, TableHint* /*hints*/) const override
     {
-        const Parts p = parts(io.z, io.signals);
-        io.signals[out_] = limits_.clamp(p.prop + p.integral + p.deriv);
+        const Parts p = parts(z, signals);
+        signals[out_] = limits_.clamp(p.prop + p.integral + p.deriv);
     }
 
     void update_discrete(double dt, const double* z, double* z_next, const double* signals) const override

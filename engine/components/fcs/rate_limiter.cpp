@@ -39,23 +39,23 @@ public:
     void initial_discrete(double* z) const override { z[0] = z[1] = z[2] = 0.0; }
     bool pure() const override { return false; } // it reads the time of the stage
 
-    void evaluate(const FlightView& flight, const ComponentIo& io, ForceMoment&) const override
+    void evaluate_signals(double* signals, const double* z, TableHint* /*hints*/) const override
     {
-        const double u = io.signals[in_];
-        if (io.z[2] == 0.0) {
+        const double u = signals[in_];
+        if (z[2] == 0.0) {
             // Before the first sample there is no last output: start on the input, or at zero.
-            io.signals[out_] = start_ == Start::input ? u : 0.0;
+            signals[out_] = start_ == Start::input ? u : 0.0;
             return;
         }
-        const double since = flight.time - io.z[1];
+        const double since = signals[time_] - z[1];
         // Written as comparisons so that an absent (infinite) rate never forms ∞·0.
-        const double hi = io.z[0] + rising_ * since, lo = io.z[0] - falling_ * since;
+        const double hi = z[0] + rising_ * since, lo = z[0] - falling_ * since;
         double y = u;
         if (y > hi)
             y = hi;
         if (y < lo)
             y = lo;
-        io.signals[out_] = y;
+        signals[out_] = y;
     }
 
     void update_discrete(double, const double*, double* z_next, const double* signals) const override

@@ -29,17 +29,17 @@ public:
         table_ = std::move(loaded.table);
         r.ctx().add_hints(count_);
     }
-    void evaluate(const FlightView&, const ComponentIo& io, ForceMoment&) const override
+    void evaluate_signals(double* signals, const double* /*z*/, TableHint* hints) const override
     {
-        const double* s = io.signals;
+        const double* s = signals;
         double v = 0.0;
         if (const auto* t1 = std::get_if<Table1D>(&table_))
-            v = (*t1)(s[axes_[0]], io.hints[0]);
+            v = (*t1)(s[axes_[0]], hints[0]);
         else if (const auto* t2 = std::get_if<Table2D>(&table_))
-            v = (*t2)(s[axes_[0]], s[axes_[1]], io.hints[0], io.hints[1]);
+            v = (*t2)(s[axes_[0]], s[axes_[1]], hints[0], hints[1]);
         else
-            v = std::get<Table3D>(table_)(s[axes_[0]], s[axes_[1]], s[axes_[2]], io.hints[0], io.hints[1], io.hints[2]);
-        io.signals[out_] = in_ ? v * s[*in_] : v;
+            v = std::get<Table3D>(table_)(s[axes_[0]], s[axes_[1]], s[axes_[2]], hints[0], hints[1], hints[2]);
+        signals[out_] = in_ ? v * s[*in_] : v;
     }
 
 private:

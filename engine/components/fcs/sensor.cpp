@@ -51,14 +51,14 @@ public:
         z[3] = start_ == Start::zero ? 1.0 : 0.0;
     }
 
-    void evaluate(const FlightView&, const ComponentIo& io, ForceMoment&) const override
+    void evaluate_signals(double* signals, const double* z, TableHint* /*hints*/) const override
     {
-        const double u = io.signals[in_];
-        const double seen = tau_ > 0.0 && io.z[3] != 0.0 ? io.z[0] : u;
-        double y = seen + bias_ + io.z[2];
+        const double u = signals[in_];
+        const double seen = tau_ > 0.0 && z[3] != 0.0 ? z[0] : u;
+        double y = seen + bias_ + z[2];
         if (step_ > 0.0)
             y = step_ * std::round(y / step_);
-        io.signals[out_] = y;
+        signals[out_] = y;
     }
 
     void update_discrete(double dt, const double* z, double* z_next, const double* signals) const override

@@ -27,9 +27,9 @@ public:
         then_ = r.operand(r.node().required_child("then"));
         else_ = r.operand(r.node().required_child("else"));
     }
-    void evaluate(const FlightView&, const ComponentIo& io, ForceMoment&) const override
+    void evaluate_signals(double* signals, const double* /*z*/, TableHint* /*hints*/) const override
     {
-        const double s = io.signals[cond_];
+        const double s = signals[cond_];
         bool pass = false;
         switch (test_) {
         case Test::gt: pass = s > value_; break;
@@ -39,7 +39,7 @@ public:
         case Test::eq: pass = s == value_; break;
         case Test::ne: pass = s != value_; break;
         }
-        io.signals[out_] = (pass ? then_ : else_).value(io.signals);
+        signals[out_] = (pass ? then_ : else_).value(signals);
     }
 
 private:
@@ -62,12 +62,12 @@ public:
         if (cases_.size() < 2)
             r.node().fail("a <selector> needs at least two <case> elements, got " + std::to_string(cases_.size()));
     }
-    void evaluate(const FlightView&, const ComponentIo& io, ForceMoment&) const override
+    void evaluate_signals(double* signals, const double* /*z*/, TableHint* /*hints*/) const override
     {
-        const double i = std::round(io.signals[index_]);
+        const double i = std::round(signals[index_]);
         const double last = static_cast<double>(cases_.size() - 1);
         const std::size_t k = i >= 0.0 ? static_cast<std::size_t>(i < last ? i : last) : 0;
-        io.signals[out_] = cases_[k].value(io.signals);
+        signals[out_] = cases_[k].value(signals);
     }
 
 private:

@@ -40,9 +40,14 @@ public:
                                    "this point mass as added to the body (a negative input counts as zero)");
     }
 
-    void evaluate(const FlightView& flight, const ComponentIo& io, ForceMoment&) const override
+    void evaluate(const FlightView&, const ComponentIo& io, ForceMoment&) const override
     {
-        io.signals[out_mass_] = mass(flight.signals);
+        evaluate_signals(io.signals, io.z, io.hints);
+    }
+    bool maps_signals() const override { return true; }
+    void evaluate_signals(double* signals, const double*, TableHint*) const override
+    {
+        signals[out_mass_] = mass(signals);
     }
 
     bool has_mass() const override { return true; }
