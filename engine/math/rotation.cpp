@@ -77,18 +77,21 @@ Mat3 euler_to_dcm(const EulerAngles& e)
     return m;
 }
 
-EulerAngles dcm_to_euler(const Mat3& m)
+EulerAngles dcm_to_euler(const Mat3& m, unsigned which)
 {
     EulerAngles e;
     const double s = std::clamp(-m(0, 2), -1.0, 1.0);
-    e.pitch = std::asin(s);
+    if (which & euler_pitch)
+        e.pitch = std::asin(s);
     if (std::abs(s) > 1.0 - 1e-12) {
         // Gimbal lock: only Ψ − Φ (or Ψ + Φ) is defined; put it all in the yaw.
-        e.roll = 0.0;
-        e.yaw = fast_atan2(-m(1, 0), m(1, 1));
+        if (which & euler_yaw)
+            e.yaw = fast_atan2(-m(1, 0), m(1, 1));
     } else {
-        e.roll = fast_atan2(m(1, 2), m(2, 2));
-        e.yaw = fast_atan2(m(0, 1), m(0, 0));
+        if (which & euler_roll)
+            e.roll = fast_atan2(m(1, 2), m(2, 2));
+        if (which & euler_yaw)
+            e.yaw = fast_atan2(m(0, 1), m(0, 0));
     }
     return e;
 }

@@ -29,7 +29,9 @@ double fast_atan2(double y, double x);
 Mat3 euler_to_dcm(const EulerAngles& e);
 
 // Inverse of eq. 1.4. Θ is kept in [-90°, 90°], Φ and Ψ in (-180°, 180°]; at Θ = ±90° the roll is 0.
-EulerAngles dcm_to_euler(const Mat3& a2b);
+// `which` picks the angles to compute (euler_roll | euler_pitch | euler_yaw); the others are left 0.
+enum : unsigned { euler_roll = 1, euler_pitch = 2, euler_yaw = 4, euler_all = 7 };
+EulerAngles dcm_to_euler(const Mat3& a2b, unsigned which = euler_all);
 
 // The passive rotation matrix of a unit quaternion (eq. 2.28 uses the same sign convention):
 // C = (e0² − e·e) I + 2 e eᵀ − 2 e0 [e×]. A non-unit quaternion is normalised on the way.

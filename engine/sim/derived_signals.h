@@ -43,7 +43,9 @@ struct DerivedInputs {
 // From a state vector. `wind_hints`: the three table hints of the wind profile.
 DerivedInputs derived_inputs(const Environment& env, const double* x, TableHint* wind_hints);
 
+// Writes the signals of `groups`. With `wanted` (by SignalId, as FlightView::wanted) a signal whose
+// flag is 0 may be left unwritten, and the work behind it skipped; null writes them all.
 void write_derived_signals(const CoreSignals& cs, const Environment& env, const DerivedInputs& in,
-                           std::uint32_t groups, double* sig);
+                           std::uint32_t groups, double* sig, const std::uint8_t* wanted = nullptr);
 
 } // namespace kestrel

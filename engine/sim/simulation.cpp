@@ -305,7 +305,7 @@ void Simulation::evaluate(const double* x, double* xdot, double t, bool later_st
         // What the components read, from what this evaluation has computed already: the values are those
         // derived_inputs() would give from the state.
         const DerivedInputs in{r_ecef, ecef2bas, vel_bas, geo, frame.ecef2ned, wind_ned, view.ned2bas};
-        write_derived_signals(cs, env_, in, vehicle_->derived_stage_groups, sig);
+        write_derived_signals(cs, env_, in, vehicle_->derived_stage_groups, sig, view.wanted);
     }
 
     // Forces and moments about O from every component (eq. 2.3-2.4).
