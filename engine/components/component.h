@@ -90,6 +90,9 @@ public:
     // each step, from the states and signals then, so the mass matrix changes at most once a step.
     virtual bool has_mass() const { return false; }
     virtual void add_mass(const double* /*x*/, const double* /*signals*/, MassSum& /*sum*/) const {}
+    // True when that mass is fixed or set by <inputs> signals alone (not by states): the simulation
+    // then sums it again only after an input changes.
+    virtual bool mass_from_inputs() const { return false; }
 
     // Discrete-time parts (filters, integrators and controllers written as data) keep discrete states z.
     // Within a step every evaluation sees z_n; once per step, before the RK4 stages, the simulation asks

@@ -72,7 +72,8 @@ Simulation::Simulation(std::shared_ptr<const Vehicle> vehicle, Environment envir
         if (!c->step_constant && (makes_something || output_read))
             later_slots_.push_back(slot);
         if (c->has_mass())
-            mass_components_.push_back({c.get(), slot.state_offset});
+            (c->mass_from_inputs() ? input_mass_components_ : state_mass_components_)
+                .push_back({c.get(), slot.state_offset});
     }
     base_mass_ = mass_about_origin(vehicle_->mass);
 
@@ -108,6 +109,7 @@ void Simulation::reset(const InitialConditions& ic, double start_time)
     failure_.clear();
     for (SignalId id : inputs_)
         signals_[id] = vehicle_->signals.info(id).initial;
+    input_mass_valid_ = false;
     std::fill(hints_.begin(), hints_.end(), 0);
 
     const Planet& planet = env_.planet;
@@ -174,8 +176,14 @@ void Simulation::update_mass()
 {
     const CoreSignals& cs = vehicle_->core;
     if (vehicle_->variable_mass) {
-        MassSum sum = base_mass_;
-        for (const auto& [component, state_offset] : mass_components_)
+        if (!input_mass_valid_) {
+            input_mass_ = base_mass_;
+            for (const auto& [component, state_offset] : input_mass_components_)
+                component->add_mass(x_.data() + state_offset, signals_.data(), input_mass_);
+            input_mass_valid_ = true;
+        }
+        MassSum sum = input_mass_;
+        for (const auto& [component, state_offset] : state_mass_components_)
             component->add_mass(x_.data() + state_offset, signals_.data(), sum);
         mass_ = MassModel(sum);
     }
@@ -208,6 +216,7 @@ void Simulation::set_input(SignalId id, double value)
     if (signals_[id] != value) {
         signals_[id] = value;
         k1_valid_ = false;
+        input_mass_valid_ = false;
     }
 }
 

@@ -128,8 +128,12 @@ private:
         const Component* component;
         std::uint32_t state_offset;
     };
-    std::vector<MassComponent> mass_components_; // the components that carry mass
-    MassSum base_mass_;                   // the rigid body's own, about O
+    // The components that carry mass: those whose mass only inputs set (point masses), summed with the
+    // rigid body's own once per change of an input; and the others (fuel), added every step.
+    std::vector<MassComponent> input_mass_components_, state_mass_components_;
+    MassSum base_mass_;              // the rigid body's own, about O
+    MassSum input_mass_;             // base_mass_ and the input-set components
+    bool input_mass_valid_ = false;  // false after any input changes
     Vec3 ground_anchor_ecef_ = Vec3::Zero(); // a point of sloped ground
     Vec3 ground_up_ecef_ = Vec3::Zero();     // its upward normal
     bool k1_valid_ = false;

@@ -84,6 +84,7 @@ void Simulation::restore(const SimulationSnapshot& s)
     z_ = s.z;
     k1_ = s.k1;
     signals_ = s.signals;
+    input_mass_valid_ = false; // the inputs are the snapshot's
     hints_ = s.hints;
     const double* m = s.mass.data();
     mass_.mass = m[0];

@@ -51,6 +51,7 @@ public:
     }
 
     bool has_mass() const override { return true; }
+    bool mass_from_inputs() const override { return true; }
     bool pure() const override { return true; }
     void add_mass(const double*, const double* signals, MassSum& sum) const override
     {

@@ -81,6 +81,7 @@ public:
     void evaluate(const FlightView&, const ComponentIo&, ForceMoment&) const override {}
 
     bool has_mass() const override { return true; }
+    bool mass_from_inputs() const override { return true; }
     void add_mass(const double*, const double*, MassSum& sum) const override
     {
         sum.mass += part_.mass;
