@@ -56,6 +56,9 @@ struct ComponentIo {
     TableHint* hints = nullptr; // its table interval hints
     const double* z = nullptr;  // its discrete states, held through the step (see update_discrete)
     double* signals = nullptr;  // the signal array: a component writes only the signals it declared
+    // False in RK4 stages 2-4 when no component reads any of this component's outputs (see
+    // FlightView::wanted): it may then skip writing them. Its force and derivatives are always due.
+    bool outputs_wanted = true;
 };
 
 // Mass, first moment and inertia about the body reference point O, summed over parts (eq. 2.210-2.213).

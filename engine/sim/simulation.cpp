@@ -61,14 +61,15 @@ Simulation::Simulation(std::shared_ptr<const Vehicle> vehicle, Environment envir
         if (vehicle_->signals.info(id).access == SignalAccess::input)
             inputs_.push_back(id);
     for (const auto& c : vehicle_->components) {
-        const Slot slot{c.get(), static_cast<std::uint32_t>(rigid::count + c->state_offset), c->discrete_offset,
-                        hints_.data() + c->hint_offset, c->group(), c->maps_signals()};
         const bool makes_something = c->group() != ForceGroup::none || c->state_count > 0;
         bool output_read = false;
         for (SignalId id = c->output_offset; id < c->output_offset + c->output_count; ++id)
             output_read = output_read || vehicle_->read_by_components[id] != 0;
+        Slot slot{c.get(), static_cast<std::uint32_t>(rigid::count + c->state_offset), c->discrete_offset,
+                  hints_.data() + c->hint_offset, c->group(), c->maps_signals(), true};
         if (makes_something || c->output_count > 0)
             slots_.push_back(slot);
+        slot.outputs_wanted = output_read;
         if (!c->step_constant && (makes_something || output_read))
             later_slots_.push_back(slot);
         if (c->has_mass())
@@ -327,7 +328,8 @@ void Simulation::evaluate(const double* x, double* xdot, double t, bool later_st
             c.component->evaluate_signals(sig, z + c.discrete_offset, c.hints);
             continue;
         }
-        const ComponentIo io{x + c.state_offset, xdot + c.state_offset, c.hints, z + c.discrete_offset, sig};
+        const ComponentIo io{x + c.state_offset, xdot + c.state_offset, c.hints, z + c.discrete_offset, sig,
+                             c.outputs_wanted};
         if (c.group == ForceGroup::none) {
             c.component->evaluate(view, io, unused);
             continue;

@@ -120,6 +120,7 @@ private:
         TableHint* hints;              // its own, in hints_ (which never moves)
         ForceGroup group;
         bool maps_signals;             // Component::maps_signals: called through evaluate_signals
+        bool outputs_wanted;           // ComponentIo::outputs_wanted
     };
     // Every component with work to do, for a step's first evaluation; and those RK4 stages 2-4 need:
     // not the step-constant ones, nor those with no force, state or output a component reads.

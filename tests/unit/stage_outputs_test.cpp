@@ -8,6 +8,8 @@
 #include "sim/simulation.h"
 #include "temp_files.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <vector>
@@ -21,6 +23,7 @@ namespace {
 struct WantCounts {
     int read_unwanted = 0;
     int unread_wanted = 0, unread_unwanted = 0;
+    double worst_alpha_error = 0.0; // of the left half-wing's α as read, against the stage's own flow
 };
 
 class WantProbe final : public Component {
@@ -36,6 +39,10 @@ public:
     {
         out = ForceMoment{};
         counts_.read_unwanted += flight.want(read_) ? 0 : 1;
+        // The wing wrote its left α at this very stage (not one left from an earlier one).
+        const Vec3 vel_bas = flight.vel_air_bas + flight.omg_rel_bas.cross(Vec3(0.0, -2.5, 0.0));
+        const double error = std::abs(flight.signals[read_] - std::atan2(vel_bas.z(), vel_bas.x()));
+        counts_.worst_alpha_error = std::max(counts_.worst_alpha_error, error);
         (flight.want(unread_) ? counts_.unread_wanted : counts_.unread_unwanted) += 1;
     }
 
@@ -145,6 +152,7 @@ TEST_CASE("RK4 stages 2-4 want what a component reads and leave the rest", "[sta
     CHECK(counts.read_unwanted == 0);
     CHECK(counts.unread_wanted == 10);   // the evaluation that ends each step
     CHECK(counts.unread_unwanted == 30); // its three later stages
+    CHECK(counts.worst_alpha_error < 1e-12);
 }
 
 TEST_CASE("after a step every signal is what a full evaluation of the new state gives, bit for bit", "[stages]")

@@ -59,6 +59,8 @@ public:
         coef[c_drag] *= ge_drag * compressibility_.drag_factor(flow.mach);
 
         out = surface_loads(flow, r_ac_, area_, length_, coef);
+        if (!io.outputs_wanted)
+            return;
         loads_.write(io.signals, out);
         io.signals[out_alpha_] = flow.alpha;
         io.signals[out_beta_] = flow.beta;

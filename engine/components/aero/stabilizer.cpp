@@ -97,6 +97,8 @@ public:
             apply_section_flow(flow, coef);
         // With no moment coefficients, eq. 2.60 reduces to eq. 2.62.
         out = surface_loads(flow, r_ac_, area_, 0.0, coef);
+        if (!io.outputs_wanted)
+            return;
         loads_.write(io.signals, out);
         io.signals[out_alpha_] = in.alpha;
         io.signals[out_beta_] = flow.beta;

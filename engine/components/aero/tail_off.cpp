@@ -82,8 +82,6 @@ public:
     {
         double ge_lift = 1.0, ge_drag = 1.0;
         ground_.factors(flight.height_agl, io.hints, ge_lift, ge_drag);
-        io.signals[out_ground_lift_] = ge_lift;
-        io.signals[out_ground_drag_] = ge_drag;
 
         out = ForceMoment{};
         for (int s = 0; s < 2; ++s) {
@@ -105,7 +103,8 @@ public:
             const ForceMoment half = surface_loads(flow, r_ac_[s], 0.5 * area_, mac_, coef);
             out.for_bas += half.for_bas;
             out.mom_bas += half.mom_bas;
-
+            if (!io.outputs_wanted)
+                continue;
             io.signals[out_[s].alpha] = flow.alpha;
             io.signals[out_[s].beta] = flow.beta;
             io.signals[out_[s].airspeed] = flow.angles.airspeed;
@@ -113,6 +112,10 @@ public:
             io.signals[out_[s].drag] = coef[c_drag];
             io.signals[out_[s].roll] = coef[c_roll];
         }
+        if (!io.outputs_wanted)
+            return;
+        io.signals[out_ground_lift_] = ge_lift;
+        io.signals[out_ground_drag_] = ge_drag;
         loads_.write(io.signals, out);
     }
 

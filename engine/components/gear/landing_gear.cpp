@@ -162,7 +162,8 @@ public:
         const Vec3 for_bas = normal_force * up_bas + friction_bas;
         out.for_bas = for_bas;
         out.mom_bas = contact.r_contact_bas.cross(for_bas);
-
+        if (!io.outputs_wanted)
+            return;
         double* sig = io.signals;
         sig[out_normal_] = normal_force;
         sig[out_compression_] = contact.compression;
@@ -191,6 +192,8 @@ private:
         io.xdot[0] = -(friction_stiffness_ * io.x[0]) / friction_damping_;
         io.xdot[1] = -(friction_stiffness_ * io.x[1]) / friction_damping_;
         out = ForceMoment{};
+        if (!io.outputs_wanted)
+            return;
         double* sig = io.signals;
         for (SignalId id : {out_normal_, out_compression_, out_compression_rate_, out_friction_[0], out_friction_[1],
                             out_friction_[2], out_on_ground_, out_slip_, out_rolling_})
