@@ -54,7 +54,7 @@ public:
 
 private:
     SignalId in_;
-    Limits limits_;
+    OutputLimits limits_;
     double tau_ = 0.0, rate_ = std::numeric_limits<double>::infinity();
     Start start_ = Start::input;
 };

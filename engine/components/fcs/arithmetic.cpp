@@ -99,7 +99,7 @@ public:
 
 private:
     SignalId in_;
-    Limits limits_;
+    OutputLimits limits_;
 };
 
 // Zero within ±width/2 of zero, the input moved toward zero by width/2 outside it (continuous).

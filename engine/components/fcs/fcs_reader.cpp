@@ -175,9 +175,9 @@ double FcsReader::number(const char* child, double fallback) const
     return node_.optional_child_quantity(child, dim::none).value_or(fallback);
 }
 
-Limits FcsReader::limits() const
+OutputLimits FcsReader::limits() const
 {
-    Limits l;
+    OutputLimits l;
     if (auto lo = node_.optional_child_quantity("min", dim_, unit()))
         l.lo = *lo;
     if (auto hi = node_.optional_child_quantity("max", dim_, unit()))

@@ -22,7 +22,7 @@ struct Operand {
 };
 
 // Optional lower and upper bounds; absent ones are infinite.
-struct Limits {
+struct OutputLimits {
     double lo = -std::numeric_limits<double>::infinity();
     double hi = std::numeric_limits<double>::infinity();
     bool any() const { return std::isfinite(lo) || std::isfinite(hi); }
@@ -71,7 +71,7 @@ public:
     // A plain number (gains are SI: output per input).
     double number(const char* child, double fallback) const;
     // Optional <min>/<max> in the output's unit; min < max when both are given.
-    Limits limits() const;
+    OutputLimits limits() const;
     // The `start` attribute: "zero" or "input".
     Start start(Start fallback) const;
 

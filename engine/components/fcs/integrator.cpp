@@ -41,7 +41,7 @@ private:
     bool resetting(const double* s) const { return reset_ && s[*reset_] > 0.5; }
 
     SignalId in_;
-    Limits limits_;
+    OutputLimits limits_;
     double k_ = 1.0, initial_ = 0.0;
     std::optional<SignalId> reset_;
 };

@@ -100,7 +100,7 @@ private:
     bool resetting(const double* s) const { return reset_ && s[*reset_] > 0.5; }
 
     SignalId in_;
-    Limits limits_;
+    OutputLimits limits_;
     double kp_ = 0.0, ki_ = 0.0, kd_ = 0.0, tf_ = 0.0, tt_ = 1.0;
     AntiWindup windup_ = AntiWindup::clamp;
     std::optional<SignalId> measurement_, reset_;
