@@ -257,7 +257,9 @@ void Simulation::evaluate(const double* x, double* xdot, double t, bool later_st
     const Vec3 omg_earth_bas = ecef2bas.col(2) * planet.omega;
     const Vec3 omg_rel_bas = omg_bas - omg_earth_bas;
 
-    FlightView view;
+    // The view lives with the simulation: what a stage does not set (the frames without a local
+    // frame) keeps its initial value, and nothing is built afresh per stage.
+    FlightView& view = view_;
     view.time = t;
     view.vel_bas = vel_bas;
     view.vel_air_bas = vel_bas;
