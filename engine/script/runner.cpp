@@ -277,6 +277,18 @@ RunResult run_scenario(const Scenario& s, Simulation& sim, const std::filesystem
         writers.back()->open(out_dir / o.file, header);
     }
 
+    // What the run reads after every step is kept current by the step itself.
+    for (const OutputSpec& o : s.outputs)
+        for (const auto& c : o.columns)
+            sim.watch(c.signal);
+    for (const EventSpec& e : s.events)
+        if (e.when)
+            for (SignalId id : e.when->signals())
+                sim.watch(id);
+    if (s.end_when)
+        for (SignalId id : s.end_when->signals())
+            sim.watch(id);
+
     Runner runner(s, sim, log, resume ? &resume->run : nullptr);
     bool saved = !options.save_at;
     const bool has_limits = !sim.vehicle().limits.empty();

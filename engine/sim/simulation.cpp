@@ -60,22 +60,11 @@ Simulation::Simulation(std::shared_ptr<const Vehicle> vehicle, Environment envir
     for (SignalId id = 0; id < vehicle_->signals.size(); ++id)
         if (vehicle_->signals.info(id).access == SignalAccess::input)
             inputs_.push_back(id);
-    for (const auto& c : vehicle_->components) {
-        const bool makes_something = c->group() != ForceGroup::none || c->state_count > 0;
-        bool output_read = false;
-        for (SignalId id = c->output_offset; id < c->output_offset + c->output_count; ++id)
-            output_read = output_read || vehicle_->read_by_components[id] != 0;
-        Slot slot{c.get(), static_cast<std::uint32_t>(rigid::count + c->state_offset), c->discrete_offset,
-                  hints_.data() + c->hint_offset, c->group(), c->maps_signals(), true};
-        if (makes_something || c->output_count > 0)
-            slots_.push_back(slot);
-        slot.outputs_wanted = output_read;
-        if (!c->step_constant && (makes_something || output_read))
-            later_slots_.push_back(slot);
+    plan_ = StagePlan(*vehicle_, hints_.data(), static_cast<std::uint32_t>(rigid::count));
+    for (const auto& c : vehicle_->components)
         if (c->has_mass())
             (c->mass_from_inputs() ? input_mass_components_ : state_mass_components_)
-                .push_back({c.get(), slot.state_offset});
-    }
+                .push_back({c.get(), static_cast<std::uint32_t>(rigid::count + c->state_offset)});
     base_mass_ = mass_about_origin(vehicle_->mass);
 
     const CoreSignals& cs = vehicle_->core;
@@ -225,13 +214,30 @@ void Simulation::ensure_evaluated()
 {
     if (k1_valid_)
         return;
-    evaluate(x_.data(), k1_.data(), time());
+    evaluate(x_.data(), k1_.data(), time(), StageKind::step_end);
     k1_valid_ = true;
     derived_valid_ = false;
+    full_valid_ = false;
 }
 
-void Simulation::evaluate(const double* x, double* xdot, double t, bool later_stage)
+void Simulation::ensure_full()
 {
+    if (full_valid_)
+        return;
+    ensure_evaluated();
+    evaluate(x_.data(), k1_.data(), time(), StageKind::full);
+    full_valid_ = true;
+}
+
+void Simulation::watch(SignalId id)
+{
+    if (plan_.watch(id) && !full_valid_)
+        k1_valid_ = false; // the last evaluation may not have written it
+}
+
+void Simulation::evaluate(const double* x, double* xdot, double t, StageKind kind)
+{
+    const bool later_stage = kind == StageKind::inner;
     const Planet& planet = env_.planet;
     const CoreSignals& cs = vehicle_->core;
     double* sig = signals_.data();
@@ -287,7 +293,7 @@ void Simulation::evaluate(const double* x, double* xdot, double t, bool later_st
     view.mach = view.airspeed / air.speed_of_sound;
     view.dynamic_pressure = 0.5 * air.density * view.airspeed * view.airspeed;
     view.signals = sig;
-    view.wanted = later_stage ? vehicle_->read_by_components.data() : vehicle_->every_signal.data();
+    view.wanted = plan_.wanted(kind);
     const bool motion = !later_stage || later_writes_.motion, air_data = !later_stage || later_writes_.air;
     const bool loads = !later_stage;
 
@@ -325,7 +331,7 @@ void Simulation::evaluate(const double* x, double* xdot, double t, bool later_st
     Vec3 aero_for_bas = Vec3::Zero(), aero_mom_bas = Vec3::Zero();
     ForceMoment unused; // what components that make no force are handed
     const double* z = z_.data();
-    for (const Slot& c : later_stage ? later_slots_ : slots_) {
+    for (const StageSlot& c : plan_.slots(kind)) {
         if (c.maps_signals) {
             c.component->evaluate_signals(sig, z + c.discrete_offset, c.hints);
             continue;
@@ -420,11 +426,11 @@ bool Simulation::step()
     double* stage = stage_.data();
     const double *x = x_.data(), *k1 = k1_.data(), *k2 = k2_.data(), *k3 = k3_.data(), *k4 = k4_.data();
     add_scaled(stage, x, 0.5 * h, k1, n);
-    evaluate(stage, k2_.data(), t + 0.5 * h, true);
+    evaluate(stage, k2_.data(), t + 0.5 * h, StageKind::inner);
     add_scaled(stage, x, 0.5 * h, k2, n);
-    evaluate(stage, k3_.data(), t + 0.5 * h, true);
+    evaluate(stage, k3_.data(), t + 0.5 * h, StageKind::inner);
     add_scaled(stage, x, h, k3, n);
-    evaluate(stage, k4_.data(), t + h, true);
+    evaluate(stage, k4_.data(), t + h, StageKind::inner);
     rk4_combine(stage, x, h, k1, k2, k3, k4, n);
 
     // The quaternion's norm drifts by the integration error only; project it back each step.

@@ -13,6 +13,7 @@
 #include "sim/environment.h"
 #include "sim/initial_conditions.h"
 #include "sim/snapshot.h"
+#include "sim/stage_plan.h"
 #include "sim/vehicle.h"
 
 #include <memory>
@@ -55,15 +56,21 @@ public:
     const std::string& failure() const { return failure_; }
 
     // Signal values at the current time. Derived signals (Euler angles, ECI, NED velocity, …) are
-    // computed on the first read after a step.
+    // computed on the first read after a step; so is any signal a step does not keep current (see
+    // sim/stage_plan.h) unless it was watched.
     double signal(SignalId id)
     {
         if (!k1_valid_)
             ensure_evaluated();
+        if (!full_valid_ && !plan_.kept(id))
+            ensure_full();
         if (id >= vehicle_->core.first_derived && id <= vehicle_->core.last_derived)
             refresh_derived();
         return signals_[id];
     }
+    // Keeps signal `id` current at every step, so that reading it costs no extra evaluation: for the
+    // signals a run writes out or tests. Any signal may be read without it.
+    void watch(SignalId id);
     // Sets an input signal; the current state is evaluated again before the next read or step.
     void set_input(SignalId id, double value);
 
@@ -92,9 +99,9 @@ public:
 
 private:
     void update_mass();
-    // `later_stage`: RK4 stages 2-4, where components that are constant over the step keep their outputs.
-    void evaluate(const double* x, double* xdot, double t, bool later_stage = false);
+    void evaluate(const double* x, double* xdot, double t, StageKind kind);
     void ensure_evaluated();
+    void ensure_full(); // the current state evaluated again with every signal written
     bool check_finite(const std::vector<double>& x);
     void check_vehicle_limits();
 
@@ -112,19 +119,7 @@ private:
     std::vector<double> signals_;
     std::vector<TableHint> hints_; // components' first, then the wind's three
     std::vector<SignalId> inputs_;
-    // The components as the stage loop walks them: one flat array, read in order, no pointer chasing.
-    struct Slot {
-        const Component* component;
-        std::uint32_t state_offset;    // into the component part of the state vector
-        std::uint32_t discrete_offset; // into z
-        TableHint* hints;              // its own, in hints_ (which never moves)
-        ForceGroup group;
-        bool maps_signals;             // Component::maps_signals: called through evaluate_signals
-        bool outputs_wanted;           // ComponentIo::outputs_wanted
-    };
-    // Every component with work to do, for a step's first evaluation; and those RK4 stages 2-4 need:
-    // not the step-constant ones, nor those with no force, state or output a component reads.
-    std::vector<Slot> slots_, later_slots_;
+    StagePlan plan_;
     struct MassComponent {
         const Component* component;
         std::uint32_t state_offset;
@@ -139,6 +134,7 @@ private:
     Vec3 ground_up_ecef_ = Vec3::Zero();     // its upward normal
     bool k1_valid_ = false;
     bool derived_valid_ = false;
+    bool full_valid_ = false; // the last evaluation of the current state wrote every signal
     // The ground plane as the last evaluation saw it, for the structure points of <limits>.
     Vec3 last_ground_up_bas_ = Vec3(0.0, 0.0, -1.0);
     double last_ground_distance_ = 0.0;

@@ -98,6 +98,7 @@ void Simulation::restore(const SimulationSnapshot& s)
     failure_.clear();
     k1_valid_ = s.k1_valid;
     derived_valid_ = false;
+    full_valid_ = false; // the snapshot's signals may be those of a step_end evaluation
     if (!vehicle_->limits.empty())
         k1_valid_ = false; // the evaluation gives the ground plane the limits need (and the same signals)
     ensure_evaluated();

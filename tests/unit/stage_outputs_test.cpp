@@ -150,9 +150,27 @@ TEST_CASE("RK4 stages 2-4 want what a component reads and leave the rest", "[sta
     for (int i = 0; i < 10; ++i)
         REQUIRE(sim.step());
     CHECK(counts.read_unwanted == 0);
-    CHECK(counts.unread_wanted == 10);   // the evaluation that ends each step
-    CHECK(counts.unread_unwanted == 30); // its three later stages
+    CHECK(counts.unread_wanted == 0); // not even by the evaluation that ends each step
+    CHECK(counts.unread_unwanted == 40);
     CHECK(counts.worst_alpha_error < 1e-12);
+
+    // Reading it evaluates the state again, wanting everything, once.
+    const SignalId unread = *vehicle->signals.find("aero/wing/left-beta");
+    const double beta = sim.signal(unread);
+    CHECK(counts.unread_wanted == 1);
+    CHECK(sim.signal(unread) == beta);
+    CHECK(counts.unread_wanted == 1);
+
+    // Watched, it is wanted by the evaluation that ends each step, and then reading it costs nothing.
+    sim.watch(unread);
+    counts = {};
+    for (int i = 0; i < 10; ++i) {
+        REQUIRE(sim.step());
+        sim.signal(unread);
+    }
+    CHECK(counts.read_unwanted == 0);
+    CHECK(counts.unread_wanted == 10);
+    CHECK(counts.unread_unwanted == 30); // the three later stages
 }
 
 TEST_CASE("after a step every signal is what a full evaluation of the new state gives, bit for bit", "[stages]")

@@ -42,8 +42,10 @@ void steps_with_output(benchmark::State& state, const kestrel::bench::BenchCase&
                                            core.alpha,     core.beta,     core.aero_force[0], core.aero_force[1],
                                            core.aero_force[2]};
     std::vector<std::string> header;
-    for (auto id : columns)
+    for (auto id : columns) {
         header.push_back(s.vehicle->signals.info(id).name);
+        sim.watch(id); // as the script runner does for its outputs
+    }
     const auto path = std::filesystem::temp_directory_path() / ("kestrel_bench_" + std::string(c.name) + ".csv");
     kestrel::CsvWriter w;
     w.open(path, header);
