@@ -367,45 +367,10 @@ void Simulation::evaluate(const double* x, double* xdot, double t, StageKind kin
     last_ground_up_bas_ = view.ground_up_bas;
     last_ground_distance_ = view.ground_distance;
 
-    // Gravitation acts at the centre of mass, so it is evaluated there; its moment about O is S × g.
-    // With the centre of mass at O (S = 0: a sphere, a NASA brick) every term in S vanishes, and so do
-    // the off-diagonal blocks of the inverse mass matrix.
-    const Vec3& s_bas = mass_.first_moment_bas;
-    const bool centred = s_bas.x() == 0.0 && s_bas.y() == 0.0 && s_bas.z() == 0.0;
-    const Vec3 grav_ecef = gravitation_ecef(planet, centred ? Vec3(r_ecef) : Vec3(r_ecef + ecef2bas.transpose() * cm_bas));
-    const Vec3 grav_bas = ecef2bas * grav_ecef;
+    const Vec3 grav_ecef = rigid_body_derivative(planet, mass_, x, ecef2bas, omg_earth_bas, omg_rel_bas,
+                                                 {for_bas, mom_bas}, xdot);
     if (loads)
         sig[cs.gravity] = grav_ecef.norm();
-    for_bas += mass_.mass * grav_bas;
-
-    // Inertial acceleration of O is V̇ + (Ω + ω_e) × V + ω_e × (ω_e × r): the body-frame derivative of
-    // the Earth-relative velocity plus the transport, Coriolis and centrifugal terms.
-    // ω_e × (ω_e × r) with ω_e along ECEF z, written out (the same roundings as the two cross products).
-    const double w = planet.omega;
-    const Vec3 cent_bas = ecef2bas * Vec3(-(w * (w * r_ecef.x())), -(w * (w * r_ecef.y())), 0.0);
-    const Vec3 acc_frame_bas = (omg_bas + omg_earth_bas).cross(vel_bas) + cent_bas;
-
-    // Eq. 2.21-2.25 with those terms: M ṡ = R.
-    Eigen::Map<Vec3> vel_dot(xdot + rigid::vel), omg_dot(xdot + rigid::omg);
-    const Vec3 for_rhs = for_bas - mass_.mass * acc_frame_bas;
-    const Vec3 mom_rhs = mom_bas - omg_bas.cross(mass_.inertia_o * omg_bas);
-    if (centred) {
-        vel_dot = mass_.inverse.topLeftCorner<3, 3>() * for_rhs;
-        omg_dot = mass_.inverse.bottomRightCorner<3, 3>() * mom_rhs;
-    } else {
-        Vec6 rhs;
-        rhs.head<3>() = for_rhs - omg_bas.cross(omg_bas.cross(s_bas));
-        rhs.tail<3>() = mom_rhs + s_bas.cross(grav_bas) - s_bas.cross(acc_frame_bas);
-        const Vec6 sdot = mass_.inverse * rhs;
-        vel_dot = sdot.head<3>();
-        omg_dot = sdot.tail<3>();
-    }
-
-    // Eq. 2.26 (erratum): position rate in ECEF; eq. 2.28 with rates relative to ECEF.
-    Eigen::Map<Vec3> pos_dot(xdot + rigid::pos);
-    Eigen::Map<Quat> att_dot(xdot + rigid::att);
-    pos_dot = ecef2bas.transpose() * vel_bas;
-    att_dot = quat_rate(att, omg_rel_bas);
 }
 
 bool Simulation::step()

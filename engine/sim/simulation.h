@@ -10,6 +10,7 @@
 #pragma once
 
 #include "dynamics/mass_model.h"
+#include "dynamics/rigid_body.h"
 #include "sim/environment.h"
 #include "sim/initial_conditions.h"
 #include "sim/snapshot.h"
@@ -21,15 +22,6 @@
 #include <vector>
 
 namespace kestrel {
-
-// Layout of the rigid-body part of the state vector.
-namespace rigid {
-inline constexpr std::size_t pos = 0;  // r_ecef [m]
-inline constexpr std::size_t att = 3;  // att_ecef2bas quaternion [e0 ex ey ez]
-inline constexpr std::size_t vel = 7;  // vel_bas, relative to the Earth [m/s]
-inline constexpr std::size_t omg = 10; // omg_bas, relative to inertial space [rad/s]
-inline constexpr std::size_t count = 13;
-} // namespace rigid
 
 enum class SimStatus { ok, non_finite };
 
