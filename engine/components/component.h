@@ -85,6 +85,8 @@ struct ForceMoment {
 // for components that make no force at all (control laws, mass items), whose ForceMoment is not read.
 enum class ForceGroup { aerodynamic, other, none };
 
+// The empty defaults of the per-step calls are defined out of line (component.cpp): seen inline, GCC
+// guards every call through the base with a test for them.
 class Component {
 public:
     virtual ~Component() = default;
@@ -92,7 +94,7 @@ public:
     // Components that carry mass (point masses, fuel tanks) add it here. It is read at the start of
     // each step, from the states and signals then, so the mass matrix changes at most once a step.
     virtual bool has_mass() const { return false; }
-    virtual void add_mass(const double* /*x*/, const double* /*signals*/, MassSum& /*sum*/) const {}
+    virtual void add_mass(const double* x, const double* signals, MassSum& sum) const;
     // True when that mass is fixed or set by <inputs> signals alone (not by states): the simulation
     // then sums it again only after an input changes.
     virtual bool mass_from_inputs() const { return false; }
@@ -100,10 +102,7 @@ public:
     // Discrete-time parts (filters, integrators and controllers written as data) keep discrete states z.
     // Within a step every evaluation sees z_n; once per step, before the RK4 stages, the simulation asks
     // for z_{n+1} from z_n and the signals at the step's start (t_n), and installs it after the step.
-    virtual void update_discrete(double /*dt*/, const double* /*z*/, double* /*z_next*/,
-                                 const double* /*signals*/) const
-    {
-    }
+    virtual void update_discrete(double dt, const double* z, double* z_next, const double* signals) const;
     virtual void initial_discrete(double* z) const
     {
         for (std::uint32_t i = 0; i < discrete_count; ++i)
@@ -120,7 +119,7 @@ public:
     // channels, point masses), with no FlightView, no continuous state and no force. The stage loop calls
     // evaluate_signals for these directly, with no view or force to build and no force to add up.
     virtual bool maps_signals() const { return false; }
-    virtual void evaluate_signals(double* /*signals*/, const double* /*z*/, TableHint* /*hints*/) const {}
+    virtual void evaluate_signals(double* signals, const double* z, TableHint* hints) const;
 
     // Writes the component's continuous states at the start of a run (zero unless overridden).
     virtual void initial_state(double* x) const
