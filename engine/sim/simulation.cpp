@@ -19,14 +19,19 @@ void add_scaled(double* __restrict out, const double* __restrict x, double a, co
         out[i] = x[i] + a * k[i];
 }
 
-// Eq. 2.36: x + h/6·(k1 + 2 k2 + 2 k3 + k4).
-void rk4_combine(double* __restrict out, const double* __restrict x, double h, const double* __restrict k1,
+// Eq. 2.36: x + h/6·(k1 + 2 k2 + 2 k3 + k4). Returns true when every value is finite (v·0 is 0 for a
+// finite v, NaN otherwise), so that the step needs no second pass to know.
+bool rk4_combine(double* __restrict out, const double* __restrict x, double h, const double* __restrict k1,
                  const double* __restrict k2, const double* __restrict k3, const double* __restrict k4,
                  std::size_t n)
 {
     const double h6 = h / 6.0;
-    for (std::size_t i = 0; i < n; ++i)
+    double zero = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
         out[i] = x[i] + h6 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+        zero += out[i] * 0.0;
+    }
+    return zero == 0.0;
 }
 
 // True when no value is infinite or NaN: v·0 is 0 for every finite v, NaN otherwise.
@@ -396,13 +401,15 @@ bool Simulation::step()
     evaluate(stage, k3_.data(), t + 0.5 * h, StageKind::inner);
     add_scaled(stage, x, h, k3, n);
     evaluate(stage, k4_.data(), t + h, StageKind::inner);
-    rk4_combine(stage, x, h, k1, k2, k3, k4, n);
+    const bool finite = rk4_combine(stage, x, h, k1, k2, k3, k4, n);
 
-    // The quaternion's norm drifts by the integration error only; project it back each step.
+    // The quaternion's norm drifts by the integration error only; project it back each step (a zero
+    // norm would make it NaN).
     Eigen::Map<Quat> att(&stage_[rigid::att]);
-    att /= att.norm();
+    const double norm = att.norm();
+    att /= norm;
 
-    if (!check_finite(stage_)) {
+    if (!(finite && norm > 0.0 && std::isfinite(norm)) && !check_finite(stage_)) {
         // The stages overwrote the signals; make them those of the state that is kept.
         k1_valid_ = false;
         ensure_evaluated();
