@@ -40,10 +40,9 @@ struct FlightView {
     double mach = 0.0;
     double dynamic_pressure = 0.0;   // [Pa]
     const double* signals = nullptr; // every signal, by SignalId
-    // By SignalId, whether this evaluation must write the signal. All of them at a step's first
-    // evaluation (the one at its start state, whose signals outputs and events see); in RK4 stages 2-4
-    // only those some component reads, for the others are written again at the step's end before anyone
-    // looks. A component may skip the work behind an output that is not wanted.
+    // By SignalId, whether this evaluation must write the signal: in RK4 stages 2-4 those some component
+    // reads; at a step's end those and what the run watches; all of them when an unwatched signal is
+    // read (sim/stage_plan.h). A component may skip the work behind an output that is not wanted.
     // Null (a view made by hand) wants everything.
     const std::uint8_t* wanted = nullptr;
     bool want(SignalId id) const { return !wanted || wanted[id] != 0; }
@@ -56,8 +55,8 @@ struct ComponentIo {
     TableHint* hints = nullptr; // its table interval hints
     const double* z = nullptr;  // its discrete states, held through the step (see update_discrete)
     double* signals = nullptr;  // the signal array: a component writes only the signals it declared
-    // False in RK4 stages 2-4 when no component reads any of this component's outputs (see
-    // FlightView::wanted): it may then skip writing them. Its force and derivatives are always due.
+    // False when this evaluation wants none of this component's outputs (FlightView::wanted): it may
+    // then skip writing them. Its force and derivatives are always due.
     bool outputs_wanted = true;
 };
 

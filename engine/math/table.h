@@ -71,9 +71,11 @@ public:
     const std::vector<double>& y() const noexcept { return y_; }
     std::size_t size() const noexcept { return x_.size(); }
 
+    // locate's search when x is not in the hinted interval (out of line; the same result).
+    Point locate_slow(double x, TableHint& hint) const noexcept;
+
 private:
     double lookup(double x, TableHint& hint) const noexcept;
-    Point locate_slow(double x, TableHint& hint) const noexcept;
 
     std::vector<double> x_, y_;
 };

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <limits>
 #include <random>
+#include <type_traits>
 
 using namespace kestrel;
 
@@ -82,6 +83,14 @@ TEST_CASE("compiled coefficients equal the terms summed per coefficient, with sh
     c[4].terms = {constant, table1(3, 5, CoefficientVariable::Kind::alpha), damping};
 
     const CoefficientProgram program(c, tables);
+    // The program reads the tables' arrays through pointers: more tables read afterwards (a wing's
+    // per-half increments) move the Table1Ds as the vector grows, but not their arrays.
+    const double* drag_values = tables.t1[0].y().data();
+    for (int k = 0; k < 100; ++k)
+        tables.t1.emplace_back(alpha_x, std::vector<double>(alpha_x.size(), 1e9));
+    REQUIRE(tables.t1[0].y().data() == drag_values);
+    static_assert(!std::is_copy_constructible_v<CoefficientTables>,
+                  "a copy would leave programs pointing into the original");
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> a(-0.7, 0.7), m(0.0, 0.4), r(-0.02, 0.02);
     std::vector<TableHint> hints_program(8, 0), hints_terms(8, 0);

@@ -45,8 +45,15 @@ struct CoefficientTerm {
     std::uint32_t hint = 0;           // first hint, relative to the component
 };
 
+// Not copyable: compiled coefficients (CoefficientProgram) point into its tables' arrays, which a move
+// of the whole, or of the vectors as they grow, leaves where they are.
 class CoefficientTables {
 public:
+    CoefficientTables() = default;
+    CoefficientTables(const CoefficientTables&) = delete;
+    CoefficientTables& operator=(const CoefficientTables&) = delete;
+    CoefficientTables(CoefficientTables&&) = default;
+    CoefficientTables& operator=(CoefficientTables&&) = default;
     std::vector<Table1D> t1;
     std::vector<Table2D> t2;
     std::vector<Table3D> t3;

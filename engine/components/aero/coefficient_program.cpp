@@ -34,9 +34,10 @@ CoefficientProgram::CoefficientProgram(const Coefficient (&coefficients)[6], con
                         general.terms.push_back(t);
                         break;
                     }
-                    axes_.push_back({t.vars[0], t.table, t.hint});
+                    axes_.push_back(
+                        {t.vars[0], t.table, t.hint, x.data(), static_cast<std::uint32_t>(x.size() - 1)});
                 }
-                lookups_.push_back({axis, t.table, i, t.multiplied, t.factor});
+                lookups_.push_back({axis, tables.t1[t.table].y().data(), i, t.multiplied, t.factor});
                 break;
             }
             case CoefficientTerm::Kind::table2:

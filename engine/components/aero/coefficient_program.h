@@ -29,12 +29,19 @@ public:
             const double f = l.multiplied ? l.factor.value(in) : 1.0;
             if (f == 0.0)
                 continue; // adds ±0, which leaves the sum as it is
-            const Axis& axis = axes_[l.axis];
             if (!(located & (1u << l.axis))) {
-                at[l.axis] = tables.t1[axis.table].locate(axis.var.value(in), hints[axis.hint]);
+                const Axis& axis = axes_[l.axis];
+                const double q = axis.var.value(in);
+                TableHint& hint = hints[axis.hint];
+                const TableHint i = hint;
+                // Table1D::locate's fast path on the breakpoints themselves; its own search otherwise.
+                at[l.axis] = i < axis.intervals && q >= axis.x[i] && q < axis.x[i + 1]
+                                 ? Table1D::Point{i, i + 1, (q - axis.x[i]) / (axis.x[i + 1] - axis.x[i])}
+                                 : tables.t1[axis.table].locate_slow(q, hint);
                 located |= 1u << l.axis;
             }
-            const double v = tables.t1[l.table].at(at[l.axis]);
+            const Table1D::Point& p = at[l.axis];
+            const double v = l.y[p.lo] + p.t * (l.y[p.hi] - l.y[p.lo]); // Table1D::at
             out[l.out] += l.multiplied ? v * f : v;
         }
         for (const Linear& t : linear_) {
@@ -48,12 +55,17 @@ public:
 
 private:
     static constexpr std::size_t max_axes = 32; // bits of `located`; more axes go to the general terms
+    // The breakpoints and values are read through pointers into the tables' own arrays, which stay put
+    // when CoefficientTables grows (its vectors move their Table1Ds) and which it never copies.
     struct Axis {
         CoefficientVariable var;
         std::uint32_t table = 0, hint = 0; // the first table on these breakpoints, and its hint
+        const double* x = nullptr;         // its breakpoints
+        std::uint32_t intervals = 0;       // their count less one
     };
     struct Lookup { // a 1-D table
-        std::uint32_t axis = 0, table = 0;
+        std::uint32_t axis = 0;
+        const double* y = nullptr; // its values
         std::uint8_t out = 0;
         bool multiplied = false;
         CoefficientVariable factor;
