@@ -89,19 +89,27 @@ private:
     SignalId in_ = 0, out_ = 0;
 };
 
+// The built-in components and a test probe <element>, made with a reference to what it counts.
+template <class Probe, class Counts>
+Registry registry_with(const char* element, Counts& counts)
+{
+    Registry registry;
+    register_builtin_components(registry);
+    registry.add(
+        element,
+        [&counts](const XmlNode& node, BuildContext& ctx) -> std::unique_ptr<Component> {
+            return std::make_unique<Probe>(node, ctx, counts);
+        },
+        "test probe");
+    return registry;
+}
+
 // The evaluations of the probes in RK4 stages 2-4 over ten steps.
 int later_calls(const char* components, int probes)
 {
     const test::TempDir dir("stage-calls");
     int calls = 0;
-    Registry registry;
-    register_builtin_components(registry);
-    registry.add(
-        "call_probe",
-        [&calls](const XmlNode& node, BuildContext& ctx) -> std::unique_ptr<Component> {
-            return std::make_unique<CallProbe>(node, ctx, calls);
-        },
-        "test probe counting evaluations");
+    const Registry registry = registry_with<CallProbe>("call_probe", calls);
     const std::string xml = std::string(R"(<?xml version="1.0"?><aircraft name="calls"><mass><total unit="kg">10</total>
       <inertia unit="kg*m2"><ixx>1</ixx><iyy>1</iyy><izz>1</izz></inertia></mass><components>)") +
                             components + "</components></aircraft>";
@@ -131,14 +139,7 @@ TEST_CASE("RK4 stages 2-4 want what a component reads and leave the rest", "[sta
 {
     const test::TempDir dir("stage-outputs");
     WantCounts counts;
-    Registry registry;
-    register_builtin_components(registry);
-    registry.add(
-        "want_probe",
-        [&counts](const XmlNode& node, BuildContext& ctx) -> std::unique_ptr<Component> {
-            return std::make_unique<WantProbe>(node, ctx, counts);
-        },
-        "test probe of FlightView::wanted");
+    const Registry registry = registry_with<WantProbe>("want_probe", counts);
     const auto vehicle = load_vehicle(test::write_file(dir.path / "probe.xml", aircraft), registry);
     Simulation sim(vehicle, Environment{}, 0.01);
     InitialConditions ic;
