@@ -8,4 +8,9 @@ void Component::update_discrete(double, const double*, double*, const double*) c
 
 void Component::evaluate_signals(double*, const double*, TableHint*) const {}
 
+void SignalMap::evaluate(const FlightView&, const ComponentIo& io, ForceMoment&) const
+{
+    evaluate_signals(io.signals, io.z, io.hints);
+}
+
 } // namespace kestrel

@@ -150,4 +150,16 @@ private:
     ForceGroup group_;
 };
 
+// The base of the signal maps (Component::maps_signals): no force, and an evaluate that is
+// evaluate_signals.
+class SignalMap : public Component {
+public:
+    // Out of line for the reason Component's defaults are.
+    void evaluate(const FlightView& flight, const ComponentIo& io, ForceMoment& out) const final;
+    bool maps_signals() const final { return true; }
+
+protected:
+    SignalMap(std::string kind, std::string name) : Component(std::move(kind), std::move(name), ForceGroup::none) {}
+};
+
 } // namespace kestrel

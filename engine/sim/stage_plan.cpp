@@ -3,6 +3,18 @@
 #include "sim/derived_signals.h"
 
 namespace kestrel {
+namespace {
+
+// True if `flags` (by SignalId) is set for any of the component's outputs.
+bool any_output(const Component& c, const std::vector<std::uint8_t>& flags)
+{
+    for (SignalId id = c.output_offset; id < c.output_offset + c.output_count; ++id)
+        if (flags[id])
+            return true;
+    return false;
+}
+
+} // namespace
 
 StagePlan::StagePlan(const Vehicle& vehicle, TableHint* hints, std::uint32_t state_base) : vehicle_(&vehicle)
 {
@@ -19,9 +31,7 @@ StagePlan::StagePlan(const Vehicle& vehicle, TableHint* hints, std::uint32_t sta
     }
     for (const auto& c : vehicle.components) {
         const bool makes_something = c->group() != ForceGroup::none || c->state_count > 0;
-        bool output_read = false;
-        for (SignalId id = c->output_offset; id < c->output_offset + c->output_count; ++id)
-            output_read = output_read || vehicle.read_by_components[id] != 0;
+        const bool output_read = any_output(*c, vehicle.read_by_components);
         StageSlot slot{c.get(), state_base + c->state_offset, c->discrete_offset,
                        hints + c->hint_offset, c->group(), c->maps_signals(), true};
         if (makes_something || c->output_count > 0) {
@@ -46,12 +56,8 @@ bool StagePlan::watch(SignalId id)
 
 void StagePlan::set_outputs_wanted()
 {
-    for (StageSlot& slot : step_end_) {
-        const Component& c = *slot.component;
-        slot.outputs_wanted = false;
-        for (SignalId id = c.output_offset; id < c.output_offset + c.output_count; ++id)
-            slot.outputs_wanted = slot.outputs_wanted || kept_[id] != 0;
-    }
+    for (StageSlot& slot : step_end_)
+        slot.outputs_wanted = any_output(*slot.component, kept_);
 }
 
 } // namespace kestrel

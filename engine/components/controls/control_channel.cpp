@@ -5,10 +5,10 @@
 namespace kestrel {
 namespace {
 
-class ControlChannel final : public Component {
+class ControlChannel final : public SignalMap {
 public:
     ControlChannel(const XmlNode& node, BuildContext& ctx)
-        : Component("control_channel", node.attribute("name").value_or("control_channel"), ForceGroup::none),
+        : SignalMap("control_channel", node.attribute("name").value_or("control_channel")),
           map_({0.0}, {0.0})
     {
         const std::string input_name = node.required_attribute("input");
@@ -45,11 +45,6 @@ public:
                                                                     " mapped by its table (clamped at the ends)");
     }
 
-    void evaluate(const FlightView&, const ComponentIo& io, ForceMoment&) const override
-    {
-        evaluate_signals(io.signals, io.z, io.hints);
-    }
-    bool maps_signals() const override { return true; }
     void evaluate_signals(double* signals, const double*, TableHint* hints) const override
     {
         signals[output_] = map_(signals[input_], hints[0]);

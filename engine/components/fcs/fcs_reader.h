@@ -84,16 +84,9 @@ private:
 };
 
 // The base of every control-system component: no force, one output, a map of signals.
-class FcsComponent : public Component {
-public:
-    void evaluate(const FlightView&, const ComponentIo& io, ForceMoment&) const final
-    {
-        evaluate_signals(io.signals, io.z, io.hints);
-    }
-    bool maps_signals() const final { return true; }
-
+class FcsComponent : public SignalMap {
 protected:
-    explicit FcsComponent(const FcsReader& r) : Component(r.kind(), r.name(), ForceGroup::none), out_(r.output()) {}
+    explicit FcsComponent(const FcsReader& r) : SignalMap(r.kind(), r.name()), out_(r.output()) {}
     bool pure() const override { return true; }
     SignalId out_;
 };

@@ -7,10 +7,10 @@
 namespace kestrel {
 namespace {
 
-class PointMass final : public Component {
+class PointMass final : public SignalMap {
 public:
     PointMass(const XmlNode& node, BuildContext& ctx)
-        : Component("point_mass", node.attribute("name").value_or("point_mass"), ForceGroup::none)
+        : SignalMap("point_mass", node.attribute("name").value_or("point_mass"))
     {
         location_bas_ = node.required_child("location").vector3(dim::length);
         const auto signal = node.attribute("mass");
@@ -40,11 +40,6 @@ public:
                                    "this point mass as added to the body (a negative input counts as zero)");
     }
 
-    void evaluate(const FlightView&, const ComponentIo& io, ForceMoment&) const override
-    {
-        evaluate_signals(io.signals, io.z, io.hints);
-    }
-    bool maps_signals() const override { return true; }
     void evaluate_signals(double* signals, const double*, TableHint*) const override
     {
         signals[out_mass_] = mass(signals);
