@@ -44,27 +44,28 @@ struct RigidBodyLoads {
     const bool centred = s_bas.x() == 0.0 && s_bas.y() == 0.0 && s_bas.z() == 0.0;
     const Vec3 grav_ecef =
         gravitation_ecef(planet, centred ? Vec3(r_ecef) : Vec3(r_ecef + ecef2bas.transpose() * mass.cm_bas));
-    const Vec3 grav_bas = ecef2bas * grav_ecef;
-    const Vec3 for_bas = loads.for_bas + mass.mass * grav_bas;
 
     // Inertial acceleration of O is V̇ + (Ω + ω_e) × V + ω_e × (ω_e × r): the body-frame derivative of
-    // the Earth-relative velocity plus the transport, Coriolis and centrifugal terms.
-    // ω_e × (ω_e × r) with ω_e along ECEF z, written out (the same roundings as the two cross products).
+    // the Earth-relative velocity plus the transport, Coriolis and centrifugal terms. The centrifugal
+    // term joins the gravitation before one turn into body axes: g − ω_e × (ω_e × r), with ω_e along
+    // ECEF z, is (g_x + ω²x, g_y + ω²y, g_z). What the body accelerates by, besides its loads, is then
+    // a = g − ω_e × (ω_e × r) − (Ω + ω_e) × V.
     const double w = planet.omega;
-    const Vec3 cent_bas = ecef2bas * Vec3(-(w * (w * r_ecef.x())), -(w * (w * r_ecef.y())), 0.0);
-    const Vec3 acc_frame_bas = (omg_bas + omg_earth_bas).cross(vel_bas) + cent_bas;
+    const Vec3 grav_app_ecef(grav_ecef.x() + w * (w * r_ecef.x()), grav_ecef.y() + w * (w * r_ecef.y()),
+                             grav_ecef.z());
+    const Vec3 acc_bas = ecef2bas * grav_app_ecef - (omg_bas + omg_earth_bas).cross(vel_bas);
 
     // Eq. 2.21-2.25 with those terms: M ṡ = R.
     Eigen::Map<Vec3> vel_dot(xdot + rigid::vel), omg_dot(xdot + rigid::omg);
-    const Vec3 for_rhs = for_bas - mass.mass * acc_frame_bas;
     const Vec3 mom_rhs = loads.mom_bas - omg_bas.cross(mass.inertia_o * omg_bas);
     if (centred) {
-        vel_dot = mass.inverse.topLeftCorner<3, 3>() * for_rhs;
+        // M⁻¹'s force block is then I/m: a scalar.
+        vel_dot = loads.for_bas * mass.inverse(0, 0) + acc_bas;
         omg_dot = mass.inverse.bottomRightCorner<3, 3>() * mom_rhs;
     } else {
         Vec6 rhs;
-        rhs.head<3>() = for_rhs - omg_bas.cross(omg_bas.cross(s_bas));
-        rhs.tail<3>() = mom_rhs + s_bas.cross(grav_bas) - s_bas.cross(acc_frame_bas);
+        rhs.head<3>() = loads.for_bas + mass.mass * acc_bas - omg_bas.cross(omg_bas.cross(s_bas));
+        rhs.tail<3>() = mom_rhs + s_bas.cross(acc_bas);
         const Vec6 sdot = mass.inverse * rhs;
         vel_dot = sdot.head<3>();
         omg_dot = sdot.tail<3>();

@@ -99,10 +99,9 @@ Geodetic ecef_to_geodetic(const Planet& planet, const Eigen::Vector3d& r_ecef)
     return {lat, lon, h};
 }
 
-GeodeticFrame geodetic_frame(const Planet& planet, const Eigen::Vector3d& r_ecef, bool angles)
+void geodetic_frame(const Planet& planet, const Eigen::Vector3d& r_ecef, bool angles, GeodeticFrame& f)
 {
     const double x = r_ecef.x(), y = r_ecef.y(), z = r_ecef.z();
-    GeodeticFrame f;
     double lat_y = 0.0, lat_x = 0.0;
     f.geo.h = solve_geodetic<2>(planet, x, y, z, lat_y, lat_x);
     // The same conventions as ecef_to_geodetic: latitude 0 at the centre, longitude 0 on the axis.
@@ -112,12 +111,9 @@ GeodeticFrame geodetic_frame(const Planet& planet, const Eigen::Vector3d& r_ecef
     const double r = std::sqrt(x * x + y * y);
     f.sin_lon = r > 0.0 ? y / r : 0.0;
     f.cos_lon = r > 0.0 ? x / r : 1.0;
-    if (angles) {
-        f.geo.lat = (lat_x != 0.0 || lat_y != 0.0) ? fast_atan2(lat_y, lat_x) : 0.0;
-        f.geo.lon = (x == 0.0 && y == 0.0) ? 0.0 : fast_atan2(y, x);
-    }
+    f.geo.lat = angles && (lat_x != 0.0 || lat_y != 0.0) ? fast_atan2(lat_y, lat_x) : 0.0;
+    f.geo.lon = angles && (x != 0.0 || y != 0.0) ? fast_atan2(y, x) : 0.0;
     f.ecef2ned = ned_axes(f.sin_lat, f.cos_lat, f.sin_lon, f.cos_lon);
-    return f;
 }
 
 double ecef_to_height(const Planet& planet, const Eigen::Vector3d& r_ecef)

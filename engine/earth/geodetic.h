@@ -45,6 +45,13 @@ struct GeodeticFrame {
 };
 // With `angles` false, lat and lon are left 0 (the axes and the height do not need them): two
 // arctangents fewer for a stage that reads neither.
-GeodeticFrame geodetic_frame(const Planet& planet, const Eigen::Vector3d& r_ecef, bool angles = true);
+// The out-parameter form fills a frame that lives on (a simulation's, written at every stage).
+void geodetic_frame(const Planet& planet, const Eigen::Vector3d& r_ecef, bool angles, GeodeticFrame& out);
+inline GeodeticFrame geodetic_frame(const Planet& planet, const Eigen::Vector3d& r_ecef, bool angles = true)
+{
+    GeodeticFrame f;
+    geodetic_frame(planet, r_ecef, angles, f);
+    return f;
+}
 
 } // namespace kestrel

@@ -11,26 +11,33 @@
 namespace kestrel {
 namespace {
 
-// The RK4 stage states out = x + a·k (eq. 2.32-2.35); the arrays never overlap.
+// The RK4 stage states out = x + a·k (eq. 2.32-2.35); the arrays never overlap. The rigid body's 13
+// come first in every state vector: with their count known, the compiler unrolls them without a loop.
 void add_scaled(double* __restrict out, const double* __restrict x, double a, const double* __restrict k,
                 std::size_t n)
 {
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < rigid::count; ++i)
+        out[i] = x[i] + a * k[i];
+    for (std::size_t i = rigid::count; i < n; ++i)
         out[i] = x[i] + a * k[i];
 }
 
-// Eq. 2.36: x + h/6·(k1 + 2 k2 + 2 k3 + k4). Returns true when every value is finite (v·0 is 0 for a
-// finite v, NaN otherwise), so that the step needs no second pass to know.
+// Eq. 2.36: x + h/6·(k1 + 2 k2 + 2 k3 + k4), the rigid body's part unrolled as above. Returns true when
+// every value is finite (v·0 is 0 for a finite v, NaN otherwise), so that the step needs no second pass.
 bool rk4_combine(double* __restrict out, const double* __restrict x, double h, const double* __restrict k1,
                  const double* __restrict k2, const double* __restrict k3, const double* __restrict k4,
                  std::size_t n)
 {
     const double h6 = h / 6.0;
     double zero = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
+    const auto combine = [&](std::size_t i) {
         out[i] = x[i] + h6 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
         zero += out[i] * 0.0;
-    }
+    };
+    for (std::size_t i = 0; i < rigid::count; ++i)
+        combine(i);
+    for (std::size_t i = rigid::count; i < n; ++i)
+        combine(i);
     return zero == 0.0;
 }
 
@@ -258,8 +265,12 @@ void Simulation::evaluate(const double* x, double* xdot, double t, StageKind kin
     const bool local = windy || vehicle_->needs_local_frame || vehicle_->derived_in_stage;
     // Latitude and longitude themselves only for components that read them (the axes do without).
     const bool angles = (vehicle_->derived_stage_groups & derived::position) != 0;
-    const GeodeticFrame frame = local ? geodetic_frame(planet, r_ecef, angles)
-                                      : GeodeticFrame{Geodetic{0.0, 0.0, ecef_to_height(planet, r_ecef)}};
+    // Without a local frame only its height is written; the rest is read only where `local` holds.
+    GeodeticFrame& frame = frame_;
+    if (local)
+        geodetic_frame(planet, r_ecef, angles, frame);
+    else
+        frame.geo.h = ecef_to_height(planet, r_ecef);
     const Geodetic& geo = frame.geo;
     const auto ned2ecef = frame.ecef2ned.transpose(); // an expression: no copy unless used
     const AirState air = later_stage ? env_.atmosphere.at_geometric_height_near(geo.h, air_anchor_)

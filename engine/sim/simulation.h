@@ -133,6 +133,7 @@ private:
     LimitCheck limit_check_;
     AirAnchor air_anchor_; // the air at the step's start, for its later stages
     FlightView view_;      // what components see at the evaluation under way
+    GeodeticFrame frame_;  // the local frame of that evaluation's state
     // The core signals RK4 stages 2-4 write, by family: only those some component reads (see
     // FlightView::wanted); the step's first evaluation writes them all. The load totals are never read
     // by components (the loader refuses them), so those stages never write them.

@@ -59,6 +59,8 @@ public:
         }
         for (int i = 0; i < 3; ++i)
             has_moment_ = has_moment_ || !moment_[i].empty();
+        drag_only_ = wind_axes_ && force_[1].empty() && force_[2].empty();
+        at_origin_ = ref_bas_.isZero(0.0);
         const std::string prefix = "aero/" + name() + "/";
         for (int i = 0; i < 3; ++i) {
             out_force_[i] = ctx.add_output(node, prefix + "force-" + "xyz"[i], dim::force,
@@ -70,7 +72,10 @@ public:
 
     void evaluate(const FlightView& flight, const ComponentIo& io, ForceMoment& out) const override
     {
-        const AirAngles angles = air_angles(flight.vel_air_bas);
+        // Drag alone, of neither α nor β (a NASA sphere or brick): it acts against the air velocity, and
+        // T(α, β) of eq. 2.59 reduces to −V/|V|, so no angle is found.
+        const bool drag_only = drag_only_ && !need_alpha_ && !need_beta_;
+        const AirAngles angles = drag_only ? AirAngles{flight.airspeed} : air_angles(flight.vel_air_bas);
         const double qbar = flight.dynamic_pressure;
         CoefficientInputs in;
         in.signals = flight.signals;
@@ -86,15 +91,23 @@ public:
             in.rate_hat[2] = flight.omg_rel_bas.z() * span_ / two_v;
         }
 
-        Vec3 c_force;
-        for (int i = 0; i < 3; ++i)
-            c_force[i] = force_[i].empty() ? 0.0 : force_[i].evaluate(in, tables_, io.hints);
-        const Vec3 for_coef = qbar * area_ * c_force;
-        // Eq. 2.59: drag, side force and lift act along the aerodynamic axes.
-        const Vec3 for_bas = wind_axes_ ? aero_to_body(angles, for_coef) : for_coef;
+        Vec3 for_bas;
+        if (drag_only) {
+            const double drag = qbar * area_ * (force_[0].empty() ? 0.0 : force_[0].evaluate(in, tables_, io.hints));
+            // At V = 0 the aerodynamic x axis is the body's (air_angles' convention), and the drag is 0.
+            for_bas = angles.airspeed > 0.0 ? Vec3(flight.vel_air_bas * (-drag / angles.airspeed))
+                                            : Vec3(-drag, 0.0, 0.0);
+        } else {
+            Vec3 c_force;
+            for (int i = 0; i < 3; ++i)
+                c_force[i] = force_[i].empty() ? 0.0 : force_[i].evaluate(in, tables_, io.hints);
+            const Vec3 for_coef = qbar * area_ * c_force;
+            // Eq. 2.59: drag, side force and lift act along the aerodynamic axes.
+            for_bas = wind_axes_ ? aero_to_body(angles, for_coef) : for_coef;
+        }
 
         // Eq. 2.60: the force acting at the reference point adds its arm about the body origin.
-        Vec3 mom_bas = ref_bas_.cross(for_bas);
+        Vec3 mom_bas = at_origin_ ? Vec3::Zero() : Vec3(ref_bas_.cross(for_bas));
         if (has_moment_) {
             const double lengths[3] = {span_, chord_, span_};
             for (int i = 0; i < 3; ++i)
@@ -103,6 +116,8 @@ public:
 
         out.for_bas = for_bas;
         out.mom_bas = mom_bas;
+        if (!io.outputs_wanted)
+            return;
         for (int i = 0; i < 3; ++i) {
             io.signals[out_force_[i]] = for_bas[i];
             io.signals[out_moment_[i]] = mom_bas[i];
@@ -113,7 +128,8 @@ private:
     bool wind_axes_ = true;
     double area_ = 0.0, span_ = 0.0, chord_ = 0.0, min_airspeed_ = 0.1;
     Vec3 ref_bas_ = Vec3::Zero();
-    bool need_alpha_ = false, need_beta_ = false, need_rates_ = false, has_moment_ = false;
+    bool need_alpha_ = false, need_beta_ = false, need_rates_ = false, has_moment_ = false, drag_only_ = false;
+    bool at_origin_ = true; // the reference point is O: the force has no arm
     CoefficientTables tables_;
     Coefficient force_[3];
     Coefficient moment_[3];
