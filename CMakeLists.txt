@@ -14,10 +14,11 @@ option(KESTREL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(KESTREL_BUILD_TESTS "Build the test suite" ON)
 option(KESTREL_FUZZ "Build the libFuzzer target of the loaders (needs clang)" OFF)
 option(KESTREL_TSAN "Build with ThreadSanitizer" OFF)
-# Portable by default (x86-64 baseline, SSE2): the same binary and the same bits on every machine.
-# A CPU level such as x86-64-v3 (AVX2) or native runs a step in a tenth to a fifth fewer instructions
-# (README, Performance); results may then differ in the last bits from the portable build's.
-set(KESTREL_MARCH "" CACHE STRING "Target CPU for -march (empty: the compiler's portable default)")
+# The CPU level the compiler targets. "auto" (the default) takes x86-64-v3 (AVX2, FMA, BMI2) when the
+# machine that builds has it, and the compiler's portable baseline otherwise; a binary for other
+# machines wants -DKESTREL_MARCH= (baseline) or a level of its own (README, Performance). Two levels
+# give results that differ at round-off (fused multiply-adds, the widths of Eigen's packets).
+set(KESTREL_MARCH "auto" CACHE STRING "Target CPU for -march: auto, empty (the compiler's portable default) or a CPU level")
 # ThreadSanitizer's runtime cannot share a process with AddressSanitizer's.
 if(KESTREL_TSAN AND (KESTREL_SANITIZE OR KESTREL_FUZZ))
   message(FATAL_ERROR "KESTREL_TSAN cannot be combined with KESTREL_SANITIZE or KESTREL_FUZZ (both use AddressSanitizer)")
@@ -27,8 +28,10 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # Nothing reads errno after a math call: without it sqrt is one instruction, with no call on the side
 # for a negative argument (the results are the same).
 add_compile_options(-fno-math-errno)
-if(KESTREL_MARCH)
-  add_compile_options(-march=${KESTREL_MARCH})
+include(tools/cmake/target_cpu.cmake)
+kestrel_target_cpu("${KESTREL_MARCH}" kestrel_march)
+if(kestrel_march)
+  add_compile_options(-march=${kestrel_march})
 endif()
 # GCC 12 reports a false -Wrestrict inside libstdc++ for "literal" + std::string at -O3
 # (GCC bug 105329, fixed in GCC 13); it points at no fault of ours.
