@@ -21,6 +21,24 @@ inline double impact_pressure(double mach, double pressure)
     return pressure * (std::pow(1.2 * m2, 3.5) * std::pow(6.0 / (7.0 * m2 - 1.0), 2.5) - 1.0);
 }
 
+// y^(2/7). On [1, 2] (impact pressures up to a calibrated airspeed of 1.05 a0) a quartic in y − 1.5
+// (relative error 1.3e-5) and two Newton steps on z⁷ = y² (each takes the error e to about 3e²): within
+// an ulp or two of pow's, for a fifth of its instructions. Elsewhere pow itself.
+inline double pow_two_sevenths(double y)
+{
+    if (!(y >= 1.0 && y <= 2.0))
+        return std::pow(y, 2.0 / 7.0);
+    const double t = y - 1.5;
+    double z = 1.122824261993551 +
+               t * (0.2137781858054511 + t * (-0.050872659006189466 + t * (0.02086155065501902 + t * -0.00954576945279462)));
+    const double y2 = y * y;
+    for (int i = 0; i < 2; ++i) {
+        const double z3 = z * z * z, z6 = z3 * z3;
+        z -= (z6 * z - y2) / (7.0 * z6);
+    }
+    return z;
+}
+
 inline double calibrated_airspeed(double mach, double pressure)
 {
     using Atm = StandardAtmosphere1976;
@@ -29,7 +47,7 @@ inline double calibrated_airspeed(double mach, double pressure)
     const double ratio = qc / Atm::p0;
     // Invert the subsonic relation; above CAS = a0 it is where the supersonic branch would be needed,
     // far beyond any aircraft this engine models today.
-    return a0 * std::sqrt(5.0 * (std::pow(ratio + 1.0, 2.0 / 7.0) - 1.0));
+    return a0 * std::sqrt(5.0 * (pow_two_sevenths(ratio + 1.0) - 1.0));
 }
 
 } // namespace kestrel

@@ -37,18 +37,21 @@ constexpr std::array<double, 13> mw_ratio{{1.000000, 0.999996, 0.999989, 0.99997
                                            0.999909, 0.999870, 0.999829, 0.999786, 0.999741,
                                            0.999694, 0.999641, 0.999579}};
 
-// The ratios of successive terms of the series at_geometric_height_near sums, per layer: for (1 + x)^n
-// the binomial coefficients give c_k = (n − k + 1)/k, for e^x c_k = 1/k (k = 1 … 7).
-constexpr auto series_steps = [] {
-    std::array<std::array<double, 7>, layers.size()> steps{};
+// The coefficients of the series at_geometric_height_near sums, per layer: for (1 + x)^n the binomial
+// coefficients a_k = n(n − 1)…(n − k + 1)/k!, for e^x a_k = 1/k! (k = 1 … 7), each the last times
+// (n − k + 1)/k or 1/k.
+constexpr auto series_coefficients = [] {
+    std::array<std::array<double, 7>, layers.size()> a{};
     for (std::size_t j = 0; j < layers.size(); ++j) {
         const double n = layers[j].lapse == 0.0 ? 0.0 : -g0_M0_over_R / layers[j].lapse;
+        double term = 1.0;
         for (std::size_t k = 1; k <= 7; ++k) {
             const double kd = static_cast<double>(k);
-            steps[j][k - 1] = layers[j].lapse == 0.0 ? 1.0 / kd : (n - (kd - 1.0)) / kd;
+            term *= layers[j].lapse == 0.0 ? 1.0 / kd : (n - (kd - 1.0)) / kd;
+            a[j][k - 1] = term;
         }
     }
-    return steps;
+    return a;
 }();
 
 constexpr double H_min = Atm::geopotential_from_geometric(Atm::min_geometric_height);
@@ -148,12 +151,13 @@ AirState StandardAtmosphere1976::at_geometric_height_near(double h, const AirAnc
     if (!same_layer || std::abs(g0_M0_over_R * dH) > 4e-3 * 180.0)
         return at_geopotential_height(H);
     // Eq. 2.39: p/p_a = (1 + x)^n, x = L ΔH/T_a, n = −g0 M0/(R* L); eq. 2.40 (isothermal): p/p_a = e^x,
-    // x = −g0 M0 ΔH/(R* T). Either way 1 + c_1 x (1 + c_2 x (1 + …)), the c_k of series_steps.
+    // x = −g0 M0 ΔH/(R* T). Either way 1 + a_1 x + … + a_7 x⁷, the a_k of series_coefficients, by Horner.
     const double x = L.lapse == 0.0 ? -g0_M0_over_R * dH / L.T : L.lapse * dH / (L.T + L.lapse * (anchor.H - L.H));
-    const auto& c = series_steps[j];
-    double ratio = 1.0;
-    for (std::size_t k = c.size(); k-- > 0;)
-        ratio = 1.0 + c[k] * x * ratio;
+    const auto& a = series_coefficients[j];
+    double sum = a[6];
+    for (std::size_t k = a.size() - 1; k-- > 0;)
+        sum = a[k] + x * sum;
+    const double ratio = 1.0 + x * sum;
     return state_at(H, anchor.layer, anchor.pressure * ratio);
 }
 

@@ -10,10 +10,12 @@ MassSum mass_about_origin(const MassProperties& p)
     return sum;
 }
 
-MassModel::MassModel(const MassSum& sum)
-    : mass(sum.mass), first_moment_bas(sum.first_moment_bas), cm_bas(sum.first_moment_bas / sum.mass),
-      inertia_o(sum.inertia_o)
+void MassModel::set(const MassSum& sum)
 {
+    mass = sum.mass;
+    first_moment_bas = sum.first_moment_bas;
+    cm_bas = sum.first_moment_bas / sum.mass;
+    inertia_o = sum.inertia_o;
     // Eq. 2.24 is M = [m·1, −S×; S×, I_O]. Its Schur complement about the m·1 block is
     // I_O + S×S×/m, the inertia about the centre of mass (Steiner), so the 6×6 inverse comes from one
     // 3×3 inverse: far cheaper than a general factorisation, and it runs once a step when fuel burns.

@@ -22,8 +22,10 @@ struct MassModel {
     Mat3 inertia_o = Mat3::Zero();        // about O, by Steiner's theorem
     Mat6 inverse = Mat6::Zero();          // M⁻¹, by blocks through the inertia about the centre of mass
 
-    explicit MassModel(const MassSum& sum);
+    explicit MassModel(const MassSum& sum) { set(sum); }
     MassModel() = default;
+    // The model of `sum`, written in place (once a step while fuel burns: no 6×6 temporary to copy).
+    void set(const MassSum& sum);
 };
 
 } // namespace kestrel

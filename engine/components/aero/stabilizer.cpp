@@ -77,8 +77,7 @@ public:
         double downwash = 0.0;
         if (horizontal_) {
             // Eq. 2.61 (erratum): ε grows with the wing's angle of attack, taken at the body reference point.
-            const AirAngles wing = air_angles(flight.vel_air_bas);
-            downwash = downwash_gradient_ * angle_of_attack(wing);
+            downwash = downwash_gradient_ * fast_atan2(flight.vel_air_bas.z(), flight.vel_air_bas.x());
             const double alpha_h = flow.alpha + incidence_ - downwash;
             // remainder(a, 2π) is a itself within ±π: call it only to wrap.
             in.alpha = std::abs(alpha_h) <= std::numbers::pi ? alpha_h : std::remainder(alpha_h, 2.0 * std::numbers::pi);
