@@ -64,27 +64,29 @@
   <!-- Autopilot, written only with control-system components (schemas/fcs.md). Each mode is engaged by
        an input (0 or 1) and has its target in an input. Outer loops command attitude, inner loops the
        controls; an engaged loop's output adds to the pilot's input before the control channels; a loop
-       that is off holds its integrator at zero. -->
-  <sum name="ap-roll-engaged" unit=""><input>autopilot/wing-leveler</input><input>autopilot/heading-hold</input></sum>
-  <limiter name="ap-roll-engage" unit=""><input>fcs/ap-roll-engaged</input><min>0</min><max>1</max></limiter>
-  <sum name="ap-roll-off" unit=""><input weight="-1">fcs/ap-roll-engage</input><bias>1</bias></sum>
-  <sum name="ap-pitch-engaged" unit=""><input>autopilot/altitude-hold</input><input>autopilot/airspeed-hold-pitch</input><input>autopilot/vertical-speed-hold</input></sum>
-  <limiter name="ap-pitch-engage" unit=""><input>fcs/ap-pitch-engaged</input><min>0</min><max>1</max></limiter>
-  <sum name="ap-pitch-off" unit=""><input weight="-1">fcs/ap-pitch-engage</input><bias>1</bias></sum>
-  <sum name="ap-airspeed-pitch-off" unit=""><input weight="-1">autopilot/airspeed-hold-pitch</input><bias>1</bias></sum>
-  <sum name="ap-airspeed-throttle-off" unit=""><input weight="-1">autopilot/airspeed-hold-throttle</input><bias>1</bias></sum>
+       that is off holds its integrator at zero. Like the KAP 140 it stands for, it is a digital computer:
+       sampling="step" computes each block once per integration step, at the step's end, and holds its
+       output through the next step's RK4 stages. -->
+  <sum name="ap-roll-engaged" sampling="step" unit=""><input>autopilot/wing-leveler</input><input>autopilot/heading-hold</input></sum>
+  <limiter name="ap-roll-engage" sampling="step" unit=""><input>fcs/ap-roll-engaged</input><min>0</min><max>1</max></limiter>
+  <sum name="ap-roll-off" sampling="step" unit=""><input weight="-1">fcs/ap-roll-engage</input><bias>1</bias></sum>
+  <sum name="ap-pitch-engaged" sampling="step" unit=""><input>autopilot/altitude-hold</input><input>autopilot/airspeed-hold-pitch</input><input>autopilot/vertical-speed-hold</input></sum>
+  <limiter name="ap-pitch-engage" sampling="step" unit=""><input>fcs/ap-pitch-engaged</input><min>0</min><max>1</max></limiter>
+  <sum name="ap-pitch-off" sampling="step" unit=""><input weight="-1">fcs/ap-pitch-engage</input><bias>1</bias></sum>
+  <sum name="ap-airspeed-pitch-off" sampling="step" unit=""><input weight="-1">autopilot/airspeed-hold-pitch</input><bias>1</bias></sum>
+  <sum name="ap-airspeed-throttle-off" sampling="step" unit=""><input weight="-1">autopilot/airspeed-hold-throttle</input><bias>1</bias></sum>
   <!-- Heading hold: the heading error, wrapped into ±180°, commands up to ±20° of bank. -->
-  <sum name="ap-heading-error" unit="rad"><input>autopilot/heading</input><input weight="-1">attitude/yaw</input></sum>
-  <table name="ap-heading-wrap" unit="rad">
+  <sum name="ap-heading-error" sampling="step" unit="rad"><input>autopilot/heading</input><input weight="-1">attitude/yaw</input></sum>
+  <table name="ap-heading-wrap" sampling="step" unit="rad">
     <breakpoints of="fcs/ap-heading-error">-6.2831853 -3.1415927 -3.1415926 3.1415926 3.1415927 6.2831853</breakpoints>
     <values>0 3.1415927 -3.1415926 3.1415926 -3.1415927 0</values>
   </table>
-  <gain name="ap-bank-from-heading" unit="rad"><input>fcs/ap-heading-wrap</input><gain>1.0</gain></gain>
-  <limiter name="ap-bank-limit" unit="rad"><input>fcs/ap-bank-from-heading</input><min unit="deg">-20</min><max unit="deg">20</max></limiter>
-  <product name="ap-bank-command" unit="rad"><input>fcs/ap-bank-limit</input><input>autopilot/heading-hold</input></product>
+  <gain name="ap-bank-from-heading" sampling="step" unit="rad"><input>fcs/ap-heading-wrap</input><gain>1.0</gain></gain>
+  <limiter name="ap-bank-limit" sampling="step" unit="rad"><input>fcs/ap-bank-from-heading</input><min unit="deg">-20</min><max unit="deg">20</max></limiter>
+  <product name="ap-bank-command" sampling="step" unit="rad"><input>fcs/ap-bank-limit</input><input>autopilot/heading-hold</input></product>
   <!-- Wing leveler / bank hold: roll attitude error to aileron, with roll-rate damping. -->
-  <sum name="ap-roll-error" unit="rad"><input>fcs/ap-bank-command</input><input weight="-1">attitude/roll</input></sum>
-  <pid name="ap-roll" unit="">
+  <sum name="ap-roll-error" sampling="step" unit="rad"><input>fcs/ap-bank-command</input><input weight="-1">attitude/roll</input></sum>
+  <pid name="ap-roll" sampling="step" unit="">
     <input>fcs/ap-roll-error</input>
     <kp>1.2</kp><ki>0.1</ki><kd>0.25</kd>
     <measurement>attitude/roll</measurement>
@@ -92,44 +94,44 @@
     <min>-0.6</min><max>0.6</max>
     <reset>fcs/ap-roll-off</reset>
   </pid>
-  <product name="ap-aileron" unit=""><input>fcs/ap-roll</input><input>fcs/ap-roll-engage</input></product>
+  <product name="ap-aileron" sampling="step" unit=""><input>fcs/ap-roll</input><input>fcs/ap-roll-engage</input></product>
   <sum name="aileron-command" unit=""><input>controls/aileron</input><input>fcs/ap-aileron</input></sum>
   <!-- Altitude hold: the height error commands a climb rate, at most 700 ft/min either way. -->
-  <sum name="ap-altitude-error" unit="m"><input>autopilot/altitude</input><input weight="-1">position/height</input></sum>
-  <gain name="ap-climb-from-altitude" unit="m/s"><input>fcs/ap-altitude-error</input><gain>0.16</gain></gain>
-  <limiter name="ap-climb-limit" unit="m/s"><input>fcs/ap-climb-from-altitude</input><min unit="ft/min">-700</min><max unit="ft/min">700</max></limiter>
-  <product name="ap-climb-a" unit="m/s"><input>fcs/ap-climb-limit</input><input>autopilot/altitude-hold</input></product>
+  <sum name="ap-altitude-error" sampling="step" unit="m"><input>autopilot/altitude</input><input weight="-1">position/height</input></sum>
+  <gain name="ap-climb-from-altitude" sampling="step" unit="m/s"><input>fcs/ap-altitude-error</input><gain>0.16</gain></gain>
+  <limiter name="ap-climb-limit" sampling="step" unit="m/s"><input>fcs/ap-climb-from-altitude</input><min unit="ft/min">-700</min><max unit="ft/min">700</max></limiter>
+  <product name="ap-climb-a" sampling="step" unit="m/s"><input>fcs/ap-climb-limit</input><input>autopilot/altitude-hold</input></product>
   <!-- Airspeed hold by pitch: too fast climbs more, too slow climbs less (the integral holds the climb). -->
-  <sum name="ap-airspeed-error" unit="m/s"><input>autopilot/airspeed</input><input weight="-1">velocity/calibrated-airspeed</input></sum>
-  <pid name="ap-climb-from-airspeed" unit="m/s">
+  <sum name="ap-airspeed-error" sampling="step" unit="m/s"><input>autopilot/airspeed</input><input weight="-1">velocity/calibrated-airspeed</input></sum>
+  <pid name="ap-climb-from-airspeed" sampling="step" unit="m/s">
     <input>fcs/ap-airspeed-error</input>
     <kp>-0.8</kp><ki>-0.12</ki>
     <min unit="ft/min">-2000</min><max unit="ft/min">2000</max>
     <reset>fcs/ap-airspeed-pitch-off</reset>
   </pid>
-  <product name="ap-climb-v" unit="m/s"><input>fcs/ap-climb-from-airspeed</input><input>autopilot/airspeed-hold-pitch</input></product>
-  <product name="ap-climb-s" unit="m/s"><input>autopilot/vertical-speed</input><input>autopilot/vertical-speed-hold</input></product>
-  <sum name="ap-climb-command" unit="m/s"><input>fcs/ap-climb-a</input><input>fcs/ap-climb-v</input><input>fcs/ap-climb-s</input></sum>
+  <product name="ap-climb-v" sampling="step" unit="m/s"><input>fcs/ap-climb-from-airspeed</input><input>autopilot/airspeed-hold-pitch</input></product>
+  <product name="ap-climb-s" sampling="step" unit="m/s"><input>autopilot/vertical-speed</input><input>autopilot/vertical-speed-hold</input></product>
+  <sum name="ap-climb-command" sampling="step" unit="m/s"><input>fcs/ap-climb-a</input><input>fcs/ap-climb-v</input><input>fcs/ap-climb-s</input></sum>
   <!-- Climb-rate loop: climb-rate error to elevator (positive elevator is nose down), pitch-rate damping. -->
-  <sum name="ap-climb-error" unit="m/s"><input>fcs/ap-climb-command</input><input weight="-1">velocity/climb-rate</input></sum>
-  <pid name="ap-pitch" unit="">
+  <sum name="ap-climb-error" sampling="step" unit="m/s"><input>fcs/ap-climb-command</input><input weight="-1">velocity/climb-rate</input></sum>
+  <pid name="ap-pitch" sampling="step" unit="">
     <input>fcs/ap-climb-error</input>
     <kp>-0.02</kp><ki>-0.006</ki>
     <min>-1</min><max>1</max>
     <reset>fcs/ap-pitch-off</reset>
   </pid>
-  <gain name="ap-pitch-damper" unit=""><input>rates/q</input><gain>0.4</gain></gain>
-  <sum name="ap-pitch-out" unit=""><input>fcs/ap-pitch</input><input>fcs/ap-pitch-damper</input></sum>
-  <product name="ap-elevator" unit=""><input>fcs/ap-pitch-out</input><input>fcs/ap-pitch-engage</input></product>
+  <gain name="ap-pitch-damper" sampling="step" unit=""><input>rates/q</input><gain>0.4</gain></gain>
+  <sum name="ap-pitch-out" sampling="step" unit=""><input>fcs/ap-pitch</input><input>fcs/ap-pitch-damper</input></sum>
+  <product name="ap-elevator" sampling="step" unit=""><input>fcs/ap-pitch-out</input><input>fcs/ap-pitch-engage</input></product>
   <sum name="elevator-command" unit=""><input>controls/elevator</input><input>fcs/ap-elevator</input></sum>
   <!-- Airspeed hold by throttle. -->
-  <pid name="ap-throttle-from-airspeed" unit="">
+  <pid name="ap-throttle-from-airspeed" sampling="step" unit="">
     <input>fcs/ap-airspeed-error</input>
     <kp>0.15</kp><ki>0.03</ki>
     <min>-1</min><max>1</max>
     <reset>fcs/ap-airspeed-throttle-off</reset>
   </pid>
-  <product name="ap-throttle" unit=""><input>fcs/ap-throttle-from-airspeed</input><input>autopilot/airspeed-hold-throttle</input></product>
+  <product name="ap-throttle" sampling="step" unit=""><input>fcs/ap-throttle-from-airspeed</input><input>autopilot/airspeed-hold-throttle</input></product>
   <sum name="throttle-command" unit=""><input>controls/throttle</input><input>fcs/ap-throttle</input></sum>
   <limiter name="throttle-lever" unit=""><input>fcs/throttle-command</input><min>0</min><max>1</max></limiter>
   <!-- Control channels: travel of the C172 surfaces (MScSim). -->

@@ -114,6 +114,12 @@ public:
     // outputs at every RK4 stage of a step, so it is evaluated once per step (see step_constant).
     virtual bool pure() const { return false; }
 
+    // True for a sampled component (sampling="step" on a control law): evaluated at each step's end (and
+    // in any full evaluation) from that state, its outputs held through the next step's RK4 stages, as a
+    // flight computer samples and holds. A pure component that is sampled is constant over a step
+    // whatever it reads.
+    virtual bool sampled() const { return false; }
+
     // A signal map: outputs from signals, discrete states and table hints alone (control laws, control
     // channels, point masses), with no FlightView, no continuous state and no force. The stage loop calls
     // evaluate_signals for these directly, with no view or force to build and no force to add up.
@@ -136,7 +142,10 @@ public:
     std::uint32_t hint_offset = 0, hint_count = 0;
     std::uint32_t discrete_offset = 0, discrete_count = 0;
     SignalId output_offset = 0, output_count = 0; // the signals it declared, consecutive
-    bool step_constant = false; // pure() and every signal it reads is constant over a step
+    bool step_constant = false; // pure() and sampled, or every signal it reads is constant over a step
+    // Runs in RK4 stages 2-4: not step-constant, and with a force, a state or an output that a component
+    // running there reads (sim/stage_plan.h).
+    bool in_stages = false;
 
 protected:
     Component(std::string kind, std::string name, ForceGroup group)

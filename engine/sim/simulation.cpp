@@ -83,7 +83,7 @@ Simulation::Simulation(std::shared_ptr<const Vehicle> vehicle, Environment envir
     const auto read = [&](std::initializer_list<SignalId> ids) {
         bool any = false;
         for (SignalId id : ids)
-            any = any || vehicle_->read_by_components[id] != 0;
+            any = any || vehicle_->read_in_stages[id] != 0;
         return any;
     };
     later_writes_.motion = read({cs.height, cs.height_agl, cs.u, cs.v, cs.w, cs.p, cs.q, cs.r, cs.p_inertial,
@@ -187,7 +187,7 @@ void Simulation::update_mass()
         MassSum sum = input_mass_;
         for (const auto& [component, state_offset] : state_mass_components_)
             component->add_mass(x_.data() + state_offset, signals_.data(), sum);
-        mass_ = MassModel(sum);
+        mass_.set(sum);
     }
     signals_[cs.mass] = mass_.mass;
     for (int i = 0; i < 3; ++i)
@@ -335,11 +335,12 @@ void Simulation::evaluate(const double* x, double* xdot, double t, StageKind kin
         sig[cs.dynamic_pressure] = view.dynamic_pressure;
     }
 
-    if (vehicle_->derived_in_stage) {
-        // What the components read, from what this evaluation has computed already: the values are those
-        // derived_inputs() would give from the state.
+    // What the components read, from what this evaluation has computed already: the values are those
+    // derived_inputs() would give from the state. Stages 2-4 need only those their components read.
+    const std::uint32_t derived_groups = later_stage ? vehicle_->derived_inner_groups : vehicle_->derived_stage_groups;
+    if (derived_groups != 0) {
         const DerivedInputs in{r_ecef, ecef2bas, vel_bas, geo, frame.ecef2ned, wind_ned, view.ned2bas};
-        write_derived_signals(cs, env_, in, vehicle_->derived_stage_groups, sig, view.wanted);
+        write_derived_signals(cs, env_, in, derived_groups, sig, view.wanted);
     }
 
     // Forces and moments about O from every component (eq. 2.3-2.4).

@@ -31,15 +31,14 @@ StagePlan::StagePlan(const Vehicle& vehicle, TableHint* hints, std::uint32_t sta
     }
     for (const auto& c : vehicle.components) {
         const bool makes_something = c->group() != ForceGroup::none || c->state_count > 0;
-        const bool output_read = any_output(*c, vehicle.read_by_components);
         StageSlot slot{c.get(), state_base + c->state_offset, c->discrete_offset,
                        hints + c->hint_offset, c->group(), c->maps_signals(), true};
         if (makes_something || c->output_count > 0) {
             full_.push_back(slot);
             step_end_.push_back(slot);
         }
-        slot.outputs_wanted = output_read;
-        if (!c->step_constant && (makes_something || output_read))
+        slot.outputs_wanted = any_output(*c, vehicle.read_in_stages);
+        if (c->in_stages)
             inner_.push_back(slot);
     }
     set_outputs_wanted();

@@ -1,8 +1,8 @@
 // Which components each kind of evaluation runs, and which signals it keeps current.
 //
-//  - inner: RK4 stages 2-4. Only the signals some component reads (Vehicle::read_by_components); the
-//    components constant over a step, and those with no force, state or output a component reads, are
-//    left out.
+//  - inner: RK4 stages 2-4. Only the components that run there (Component::in_stages: not constant over
+//    the step, with a force, a state or an output read by another that runs there), and only the
+//    signals those read (Vehicle::read_in_stages).
 //  - step_end: the evaluation at a step's new state (and after a reset or set_state), the one outputs,
 //    events and limits see. The signals components read, inputs, the core signals, the derived
 //    signals computed on demand, and whatever was watched; the rest may be left unwritten.
@@ -44,7 +44,7 @@ public:
     // FlightView::wanted for that kind.
     const std::uint8_t* wanted(StageKind kind) const
     {
-        return kind == StageKind::inner      ? vehicle_->read_by_components.data()
+        return kind == StageKind::inner      ? vehicle_->read_in_stages.data()
                : kind == StageKind::step_end ? kept_.data()
                                              : vehicle_->every_signal.data();
     }

@@ -27,6 +27,31 @@ void read_inputs(const XmlNode& node, SignalCatalog& signals)
     }
 }
 
+// Which components run in RK4 stages 2-4 and what they read there. A component reads only signals
+// declared above it, so one pass from the last component up settles every one: it runs there if it is
+// not step-constant and has a force, a state or an output read by one that runs there.
+void mark_stage_reads(Vehicle& vehicle, const std::vector<SignalId>& reads,
+                      const std::vector<std::pair<std::size_t, std::size_t>>& component_reads)
+{
+    vehicle.read_in_stages.assign(vehicle.signals.size(), 0);
+    const CoreSignals& cs = vehicle.core;
+    for (std::size_t i = vehicle.components.size(); i-- > 0;) {
+        Component& c = *vehicle.components[i];
+        bool output_read = false;
+        for (SignalId id = c.output_offset; id < c.output_offset + c.output_count; ++id)
+            output_read = output_read || vehicle.read_in_stages[id] != 0;
+        c.in_stages = !c.step_constant && (c.group() != ForceGroup::none || c.state_count > 0 || output_read);
+        if (!c.in_stages)
+            continue;
+        for (auto r = component_reads[i].first; r < component_reads[i].second; ++r) {
+            const SignalId id = reads[r];
+            vehicle.read_in_stages[id] = 1;
+            if (id >= cs.first_derived && id <= cs.last_derived)
+                vehicle.derived_inner_groups |= derived_group(cs, id);
+        }
+    }
+}
+
 } // namespace
 
 std::size_t component_state_index(const Vehicle& vehicle, const XmlNode& where, const std::string& name)
@@ -60,6 +85,7 @@ std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, c
     const auto components = root.child("components");
     BuildContext ctx(vehicle->signals);
     std::vector<bool> constant_signal; // by SignalId, as far as the components read so far
+    std::vector<std::pair<std::size_t, std::size_t>> component_reads; // each one's range of ctx.reads()
     if (components) {
         for (const auto& node : components->all_children()) {
             const std::string kind(node.name());
@@ -88,14 +114,16 @@ std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, c
             component->discrete_count = ctx.discrete_count() - discrete_before;
             component->output_offset = static_cast<SignalId>(signals_before);
             component->output_count = static_cast<SignalId>(vehicle->signals.size() - signals_before);
-            // Constant over a step: inputs, and the outputs of pure components that read only those.
+            // Constant over a step: inputs, and the outputs of pure components that are sampled or read
+            // only those.
             constant_signal.resize(vehicle->signals.size(), false);
             for (SignalId id = 0; id < signals_before; ++id)
                 if (vehicle->signals.info(id).access == SignalAccess::input)
                     constant_signal[id] = true;
             bool constant = component->pure() && component->state_count == 0;
-            for (auto r = reads_before; r < ctx.reads().size(); ++r)
+            for (auto r = reads_before; r < ctx.reads().size() && !component->sampled(); ++r)
                 constant = constant && constant_signal[ctx.reads()[r]];
+            component_reads.emplace_back(reads_before, ctx.reads().size());
             component->step_constant = constant;
             for (SignalId id = signals_before; id < vehicle->signals.size(); ++id)
                 constant_signal[id] = constant;
@@ -114,6 +142,7 @@ std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, c
     vehicle->read_by_components.assign(vehicle->signals.size(), 0);
     for (SignalId id : ctx.reads())
         vehicle->read_by_components[id] = 1;
+    mark_stage_reads(*vehicle, ctx.reads(), component_reads);
     vehicle->every_signal.assign(vehicle->signals.size(), 1);
     vehicle->discrete_names = ctx.discrete_names();
     vehicle->has_discrete = !vehicle->discrete_names.empty();

@@ -32,9 +32,13 @@ public:
     bool variable_mass = false;     // some component adds mass
     bool derived_in_stage = false;  // some component reads a derived signal: compute it every evaluation
     std::uint32_t derived_stage_groups = 0; // the groups of those signals (sim/derived_signals.h)
+    std::uint32_t derived_inner_groups = 0; // those of the signals read by components in RK4 stages 2-4
     // By SignalId: 1 for the signals some component reads (FlightView::wanted in RK4 stages 2-4), and
     // all ones (at a step's first evaluation).
     std::vector<std::uint8_t> read_by_components, every_signal;
+    // 1 for the signals read by the components that run in RK4 stages 2-4 (Component::in_stages):
+    // FlightView::wanted there.
+    std::vector<std::uint8_t> read_in_stages;
 };
 
 // The index among the vehicle's component states of the state called `name`; fails at `where`, listing

@@ -128,11 +128,16 @@ int later_calls(const char* components, int probes)
 
 } // namespace
 
-TEST_CASE("RK4 stages 2-4 skip a control law whose output no component reads", "[stages]")
+TEST_CASE("RK4 stages 2-4 skip a control law whose output no component there reads", "[stages]")
 {
     CHECK(later_calls(R"(<call_probe name="a"/>)", 1) == 0);
-    // Read by the next one, a runs at every stage; b, unread, still only at each step's end.
-    CHECK(later_calls(R"(<call_probe name="a"/><call_probe name="b" input="probe/a"/>)", 2) == 30);
+    // Read only by b, which nothing reads, a runs only at each step's end too.
+    CHECK(later_calls(R"(<call_probe name="a"/><call_probe name="b" input="probe/a"/>)", 2) == 0);
+    // Read by a force, a runs at every stage; b, unread, still only at each step's end.
+    const char* force = R"(<aerodynamics axes="body"><reference_area unit="m2">1</reference_area>
+        <x><derivative of="probe/a">1e-6</derivative></x></aerodynamics>)";
+    CHECK(later_calls((std::string(R"(<call_probe name="a"/><call_probe name="b" input="probe/a"/>)") + force).c_str(),
+                      2) == 30);
 }
 
 TEST_CASE("RK4 stages 2-4 want what a component reads and leave the rest", "[stages]")

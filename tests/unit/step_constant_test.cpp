@@ -24,7 +24,8 @@ std::set<std::string> step_constant(const Vehicle& v)
 
 } // namespace
 
-TEST_CASE("the C172's components constant over a step are those fed only by inputs", "[step-constant]")
+TEST_CASE("the C172's components constant over a step are those fed only by inputs and its sampled autopilot",
+          "[step-constant]")
 {
     const auto v = load_vehicle(std::filesystem::path(KESTREL_SOURCE_DIR) / "aircraft/c172/c172.xml");
     const auto constant = step_constant(*v);
@@ -32,9 +33,13 @@ TEST_CASE("the C172's components constant over a step are those fed only by inpu
     for (const char* name : {"ap-roll-engaged", "ap-roll-engage", "ap-roll-off", "ap-pitch-engage", "ap-climb-s",
                              "rudder", "flaps", "elevator-trim", "nose-wheel", "pilot", "baggage"})
         CHECK(constant.count(name) == 1);
-    // Whatever reads the flight, directly or through another block, is evaluated at every stage.
-    for (const char* name : {"ap-heading-error", "ap-roll", "ap-aileron", "aileron-command", "aileron", "elevator",
-                             "ap-pitch-damper", "throttle-lever", "wing", "engine", "nose", "fuel"})
+    // The autopilot's laws read the flight but are sampled (sampling="step"); so are the pilot's
+    // commands and channels they feed.
+    for (const char* name : {"ap-heading-error", "ap-roll", "ap-aileron", "ap-pitch-damper", "aileron-command",
+                             "aileron", "elevator", "throttle-lever"})
+        CHECK(constant.count(name) == 1);
+    // Whatever has a force or a state is evaluated at every stage.
+    for (const char* name : {"wing", "engine", "nose", "tanks"})
         CHECK(constant.count(name) == 0);
 }
 

@@ -80,6 +80,7 @@ FcsReader::FcsReader(const XmlNode& node, BuildContext& ctx) : node_(node), ctx_
         node.fail("unit '" + unit_ + "' has an offset; a control signal's biases and widths are differences, use K");
     dim_ = u->dim;
     rate_unit_ = unit_.empty() ? "1/s" : unit_ + "/s";
+    sampled_ = node.choice_attribute("sampling", {"stage", "step"}, "stage") == "step";
     output_ = ctx.add_output(node, output_name_, dim_, "output of the <" + kind_ + "> '" + name_ + "'");
 }
 

@@ -74,6 +74,9 @@ public:
     OutputLimits limits() const;
     // The `start` attribute: "zero" or "input".
     Start start(Start fallback) const;
+    // The `sampling` attribute: "stage" (the default: evaluated at every RK4 stage) or "step"
+    // (Component::sampled).
+    bool sampled() const { return sampled_; }
 
 private:
     const XmlNode& node_;
@@ -81,14 +84,21 @@ private:
     std::string kind_, name_, output_name_, unit_, rate_unit_;
     Dimension dim_;
     SignalId output_ = 0;
+    bool sampled_ = false;
 };
 
 // The base of every control-system component: no force, one output, a map of signals.
 class FcsComponent : public SignalMap {
 protected:
-    explicit FcsComponent(const FcsReader& r) : SignalMap(r.kind(), r.name()), out_(r.output()) {}
+    explicit FcsComponent(const FcsReader& r) : SignalMap(r.kind(), r.name()), out_(r.output()), sampled_(r.sampled())
+    {
+    }
     bool pure() const override { return true; }
+    bool sampled() const final { return sampled_; }
     SignalId out_;
+
+private:
+    bool sampled_;
 };
 
 // One step of the exact zero-order-hold first-order lag, x_{n+1} = e^{-dt/τ}·x_n + (1 − e^{-dt/τ})·u_n,
