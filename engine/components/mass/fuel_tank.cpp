@@ -94,16 +94,18 @@ public:
             wet += io.x[i] > 0.0 ? 1 : 0;
         // Each flow is split equally between the compartments that hold fuel; a negative demand is none.
         double drain_each = 0.0;
-        for (const auto& d : draws_) {
-            const double demand = std::max(sig[d.flow], 0.0);
-            sig[d.out_supplied] = wet > 0 ? demand : 0.0;
-            drain_each += wet > 0 ? demand / static_cast<double>(wet) : 0.0;
-        }
+        for (const auto& d : draws_)
+            drain_each += wet > 0 ? std::max(sig[d.flow], 0.0) / static_cast<double>(wet) : 0.0;
+        // Clamped at empty: a dry compartment supplies nothing and its contents stay put.
+        for (std::size_t i = 0; i < n; ++i)
+            io.xdot[i] = io.x[i] > 0.0 ? -drain_each : 0.0;
+        if (!io.outputs_wanted)
+            return;
+        for (const auto& d : draws_)
+            sig[d.out_supplied] = wet > 0 ? std::max(sig[d.flow], 0.0) : 0.0;
         double total = 0.0;
         for (std::size_t i = 0; i < n; ++i) {
             const bool has_fuel = io.x[i] > 0.0;
-            // Clamped at empty: a dry compartment supplies nothing and its contents stay put.
-            io.xdot[i] = has_fuel ? -drain_each : 0.0;
             const double contents = std::max(io.x[i], 0.0);
             total += contents;
             sig[parts_[i].out_contents] = contents;
