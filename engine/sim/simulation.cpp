@@ -363,7 +363,7 @@ void Simulation::evaluate(const double* x, double* xdot, double t, StageKind kin
         c.component->evaluate(view, io, fm);
         for_bas += fm.for_bas;
         mom_bas += fm.mom_bas;
-        if (c.group == ForceGroup::aerodynamic) {
+        if (loads && c.group == ForceGroup::aerodynamic) { // their total is a signal only
             aero_for_bas += fm.for_bas;
             aero_mom_bas += fm.mom_bas;
         }

@@ -10,6 +10,21 @@
 namespace kestrel {
 namespace {
 
+// One half-wing's coefficients as one program: the whole wing's terms on that half's hints (the right
+// half's follow the left's) and the half's own increments, so that each half runs one program.
+CoefficientProgram half_program(const CoefficientSet& shared, const CoefficientSet& own, std::uint32_t hint_offset,
+                                const CoefficientTables& tables)
+{
+    Coefficient merged[6];
+    for (int i = 0; i < 6; ++i) {
+        merged[i].terms = shared.c[i].terms;
+        for (CoefficientTerm& t : merged[i].terms)
+            t.hint += hint_offset;
+        merged[i].terms.insert(merged[i].terms.end(), own.c[i].terms.begin(), own.c[i].terms.end());
+    }
+    return CoefficientProgram(merged, tables);
+}
+
 class TailOff final : public Component {
 public:
     TailOff(const XmlNode& node, BuildContext& ctx)
@@ -51,6 +66,8 @@ public:
             extra_[s] = read_coefficient_set(half, ctx, tables_, hint);
             require_damping_lengths(half, extra_[s], span_, mac_, "span", "mac");
         }
+        for (int s = 0; s < 2; ++s)
+            program_[s] = half_program(shared_, extra_[s], s == 0 ? 0 : shared_hints_, tables_);
         require_damping_lengths(node, shared_, span_, mac_, "span", "mac");
         for (const auto* set : {&shared_, &extra_[0], &extra_[1]}) {
             uses_alpha_ = uses_alpha_ || set->uses(CoefficientVariable::Kind::alpha);
@@ -94,8 +111,7 @@ public:
             in.rate_hat[2] = flight.omg_rel_bas.z() * span_ / two_v;
 
             double coef[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-            shared_.add_to(in, tables_, io.hints + (s == 0 ? 0 : shared_hints_), coef);
-            extra_[s].add_to(in, tables_, io.hints, coef);
+            program_[s].add_to(in, tables_, io.hints, coef);
             coef[c_lift] *= ge_lift;
             coef[c_drag] *= ge_drag * compressibility_.drag_factor(flow.mach);
 
@@ -129,6 +145,7 @@ private:
     CoefficientTables tables_;
     CoefficientSet shared_;
     CoefficientSet extra_[2];
+    CoefficientProgram program_[2]; // per half: half_program
     std::uint32_t shared_hints_ = 0;
     GroundEffect ground_;
     Compressibility compressibility_;
