@@ -54,6 +54,16 @@ endforeach()
 add_test(NAME "every benchmark runs"
          COMMAND $<TARGET_FILE:kestrel_bench> --benchmark_min_time=0.01)
 
+# The instruction counter behind the README's budgets, on a few steps (valgrind cannot run a sanitized
+# binary; without valgrind the test reports itself skipped).
+if(NOT KESTREL_SANITIZE)
+  set(name "tools/bench/count_instructions prints each case's instructions per step and its budget")
+  add_test(NAME "${name}"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/count_instructions.sh ${CMAKE_SOURCE_DIR}
+                   $<TARGET_FILE:kestrel_step_probe>)
+  set_tests_properties("${name}" PROPERTIES SKIP_REGULAR_EXPRESSION "KESTREL-SKIP")
+endif()
+
 # The README's embedding example, compiled and run as it stands.
 add_executable(kestrel_embed_example ${CMAKE_CURRENT_SOURCE_DIR}/examples/embed.cpp)
 target_link_libraries(kestrel_embed_example PRIVATE kestrel_engine)
