@@ -3,18 +3,6 @@
 #include "sim/derived_signals.h"
 
 namespace kestrel {
-namespace {
-
-// True if `flags` (by SignalId) is set for any of the component's outputs.
-bool any_output(const Component& c, const std::vector<std::uint8_t>& flags)
-{
-    for (SignalId id = c.output_offset; id < c.output_offset + c.output_count; ++id)
-        if (flags[id])
-            return true;
-    return false;
-}
-
-} // namespace
 
 StagePlan::StagePlan(const Vehicle& vehicle, TableHint* hints, std::uint32_t state_base) : vehicle_(&vehicle)
 {

@@ -37,10 +37,8 @@ void mark_stage_reads(Vehicle& vehicle, const std::vector<SignalId>& reads,
     const CoreSignals& cs = vehicle.core;
     for (std::size_t i = vehicle.components.size(); i-- > 0;) {
         Component& c = *vehicle.components[i];
-        bool output_read = false;
-        for (SignalId id = c.output_offset; id < c.output_offset + c.output_count; ++id)
-            output_read = output_read || vehicle.read_in_stages[id] != 0;
-        c.in_stages = !c.step_constant && (c.group() != ForceGroup::none || c.state_count > 0 || output_read);
+        c.in_stages = !c.step_constant && (c.group() != ForceGroup::none || c.state_count > 0 ||
+                                           any_output(c, vehicle.read_in_stages));
         if (!c.in_stages)
             continue;
         for (auto r = component_reads[i].first; r < component_reads[i].second; ++r) {

@@ -41,6 +41,15 @@ public:
     std::vector<std::uint8_t> read_in_stages;
 };
 
+// True if `flags` (by SignalId) is set for any of the component's outputs.
+inline bool any_output(const Component& c, const std::vector<std::uint8_t>& flags)
+{
+    for (SignalId id = c.output_offset; id < c.output_offset + c.output_count; ++id)
+        if (flags[id])
+            return true;
+    return false;
+}
+
 // The index among the vehicle's component states of the state called `name`; fails at `where`, listing
 // the states, when there is none.
 std::size_t component_state_index(const Vehicle& vehicle, const XmlNode& where, const std::string& name);
