@@ -42,17 +42,19 @@ public:
             node.required_child("min_airspeed").fail("<min_airspeed> must be positive: it floors V in p·b/2V");
 
         // The whole-wing coefficients, evaluated once per half with a hint set per half.
+        // The sets are needed only to build the per-half programs, which are what evaluate runs.
         std::uint32_t hint = 0;
-        shared_ = read_coefficient_set(node, ctx, tables_, hint);
+        CoefficientSet shared = read_coefficient_set(node, ctx, tables_, hint);
         for (int i : {c_drag, c_lift, c_pitch})
-            if (!shared_.present(i))
+            if (!shared.present(i))
                 node.fail(std::string("a <tail_off> needs <drag>, <lift> and <pitch> coefficients; <") +
                           coefficient_element[i] + "> is missing");
-        shared_hints_ = hint;
-        ctx.add_hints(shared_hints_);
-        hint += shared_hints_;
+        const std::uint32_t shared_hints = hint;
+        ctx.add_hints(shared_hints);
+        hint += shared_hints;
 
         const char* sides[2] = {"left", "right"};
+        CoefficientSet extra[2];
         for (int s = 0; s < 2; ++s) {
             const XmlNode half = node.required_child(sides[s]);
             const XmlNode ac = half.required_child("aero_center");
@@ -63,13 +65,13 @@ public:
                         (s == 0 ? "< 0" : "> 0") + " (body y points to the right wing); got y = " +
                         std::to_string(y) + " m");
             // Per-half increments (ailerons): added to this half's coefficients only.
-            extra_[s] = read_coefficient_set(half, ctx, tables_, hint);
-            require_damping_lengths(half, extra_[s], span_, mac_, "span", "mac");
+            extra[s] = read_coefficient_set(half, ctx, tables_, hint);
+            require_damping_lengths(half, extra[s], span_, mac_, "span", "mac");
         }
         for (int s = 0; s < 2; ++s)
-            program_[s] = half_program(shared_, extra_[s], s == 0 ? 0 : shared_hints_, tables_);
-        require_damping_lengths(node, shared_, span_, mac_, "span", "mac");
-        for (const auto* set : {&shared_, &extra_[0], &extra_[1]}) {
+            program_[s] = half_program(shared, extra[s], s == 0 ? 0 : shared_hints, tables_);
+        require_damping_lengths(node, shared, span_, mac_, "span", "mac");
+        for (const auto* set : {&shared, &extra[0], &extra[1]}) {
             uses_alpha_ = uses_alpha_ || set->uses(CoefficientVariable::Kind::alpha);
             uses_beta_ = uses_beta_ || set->uses(CoefficientVariable::Kind::beta);
         }
@@ -143,10 +145,7 @@ private:
     bool uses_alpha_ = false, uses_beta_ = false; // by the coefficients
     Vec3 r_ac_[2] = {Vec3::Zero(), Vec3::Zero()}; // left, right
     CoefficientTables tables_;
-    CoefficientSet shared_;
-    CoefficientSet extra_[2];
     CoefficientProgram program_[2]; // per half: half_program
-    std::uint32_t shared_hints_ = 0;
     GroundEffect ground_;
     Compressibility compressibility_;
     LoadSignals loads_;
