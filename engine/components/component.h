@@ -46,6 +46,8 @@ struct FlightView {
     // Null (a view made by hand) wants everything.
     const std::uint8_t* wanted = nullptr;
     bool want(SignalId id) const { return !wanted || wanted[id] != 0; }
+    // RK4 stages 2-4: ComponentIo::held holds what this step's first evaluation put there.
+    bool inner_stage = false;
 };
 
 // What a component owns in the simulation's arrays, for one evaluation.
@@ -55,6 +57,9 @@ struct ComponentIo {
     TableHint* hints = nullptr; // its table interval hints
     const double* z = nullptr;  // its discrete states, held through the step (see update_discrete)
     double* signals = nullptr;  // the signal array: a component writes only the signals it declared
+    // Its held values (BuildContext::add_held): written at a step's first evaluation, read in its
+    // stages 2-4 (FlightView::inner_stage).
+    double* held = nullptr;
     // False when this evaluation wants none of this component's outputs (FlightView::wanted): it may
     // then skip writing them. Its force and derivatives are always due.
     bool outputs_wanted = true;
@@ -141,6 +146,7 @@ public:
     std::uint32_t state_offset = 0, state_count = 0;
     std::uint32_t hint_offset = 0, hint_count = 0;
     std::uint32_t discrete_offset = 0, discrete_count = 0;
+    std::uint32_t held_offset = 0, held_count = 0;
     SignalId output_offset = 0, output_count = 0; // the signals it declared, consecutive
     bool step_constant = false; // pure() and sampled, or every signal it reads is constant over a step
     // Runs in RK4 stages 2-4: not step-constant, and with a force, a state or an output that a component

@@ -50,6 +50,13 @@ std::uint32_t BuildContext::add_hints(std::uint32_t count)
     return first;
 }
 
+std::uint32_t BuildContext::add_held(std::uint32_t count)
+{
+    const auto first = held_;
+    held_ += count;
+    return first;
+}
+
 void Registry::add(const std::string& element, ComponentFactory factory, std::string summary)
 {
     if (!entries_.emplace(element, Entry{std::move(factory), std::move(summary)}).second)

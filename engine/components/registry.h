@@ -43,6 +43,21 @@ public:
     std::uint32_t discrete_count() const { return static_cast<std::uint32_t>(discrete_names_.size()); }
     const std::vector<std::string>& discrete_names() const { return discrete_names_; }
 
+    // Values a component computes at each step's first evaluation (and any full one) and reuses in RK4
+    // stages 2-4, where what they depend on has not changed: the terms of its coefficients that are
+    // functions of step-constant signals alone (ComponentIo::held).
+    std::uint32_t add_held(std::uint32_t count);
+    std::uint32_t held_count() const { return held_; }
+    // True if `id` keeps its value through the RK4 stages of every step: an input, or an output of a
+    // step-constant component (Component::step_constant) above the one being built. The loader marks them.
+    bool step_constant(SignalId id) const { return id < step_constant_.size() && step_constant_[id]; }
+    void mark_step_constant(SignalId id, bool constant)
+    {
+        if (id >= step_constant_.size())
+            step_constant_.resize(id + 1, false);
+        step_constant_[id] = constant;
+    }
+
     // Asks for FlightView::ned2bas to be filled at every evaluation (landing gear needs the ground's normal).
     void require_local_frame() { local_frame_ = true; }
     bool local_frame_required() const { return local_frame_; }
@@ -55,7 +70,8 @@ private:
     SignalCatalog& signals_;
     std::vector<StateInfo> states_;
     std::vector<std::string> discrete_names_;
-    std::uint32_t hints_ = 0;
+    std::uint32_t hints_ = 0, held_ = 0;
+    std::vector<bool> step_constant_; // by SignalId
     bool local_frame_ = false;
     mutable std::vector<SignalId> derived_reads_; // facts found while reading, not part of the context's identity
     mutable std::vector<SignalId> reads_;

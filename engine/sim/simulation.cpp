@@ -69,10 +69,11 @@ Simulation::Simulation(std::shared_ptr<const Vehicle> vehicle, Environment envir
     z_.assign(vehicle_->discrete_names.size(), 0.0);
     z_next_ = z_;
     hints_.assign(vehicle_->component_hints + 3, 0);
+    held_.assign(vehicle_->component_held, 0.0);
     for (SignalId id = 0; id < vehicle_->signals.size(); ++id)
         if (vehicle_->signals.info(id).access == SignalAccess::input)
             inputs_.push_back(id);
-    plan_ = StagePlan(*vehicle_, hints_.data(), static_cast<std::uint32_t>(rigid::count));
+    plan_ = StagePlan(*vehicle_, hints_.data(), held_.data(), static_cast<std::uint32_t>(rigid::count));
     for (const auto& c : vehicle_->components)
         if (c->has_mass())
             (c->mass_from_inputs() ? input_mass_components_ : state_mass_components_)
@@ -310,6 +311,7 @@ void Simulation::evaluate(const double* x, double* xdot, double t, StageKind kin
     view.dynamic_pressure = 0.5 * air.density * view.airspeed * view.airspeed;
     view.signals = sig;
     view.wanted = plan_.wanted(kind);
+    view.inner_stage = later_stage;
     const bool motion = !later_stage || later_writes_.motion, air_data = !later_stage || later_writes_.air;
     const bool loads = !later_stage;
 
@@ -354,7 +356,7 @@ void Simulation::evaluate(const double* x, double* xdot, double t, StageKind kin
             continue;
         }
         const ComponentIo io{x + c.state_offset, xdot + c.state_offset, c.hints, z + c.discrete_offset, sig,
-                             c.outputs_wanted};
+                             c.held,       c.outputs_wanted};
         if (c.group == ForceGroup::none) {
             c.component->evaluate(view, io, unused);
             continue;

@@ -110,6 +110,7 @@ private:
     std::vector<double> z_, z_next_; // discrete states now and after this step
     std::vector<double> signals_;
     std::vector<TableHint> hints_; // components' first, then the wind's three
+    std::vector<double> held_;     // the components' held values (ComponentIo::held)
     std::vector<SignalId> inputs_;
     StagePlan plan_;
     struct MassComponent {

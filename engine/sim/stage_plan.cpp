@@ -4,7 +4,8 @@
 
 namespace kestrel {
 
-StagePlan::StagePlan(const Vehicle& vehicle, TableHint* hints, std::uint32_t state_base) : vehicle_(&vehicle)
+StagePlan::StagePlan(const Vehicle& vehicle, TableHint* hints, double* held, std::uint32_t state_base)
+    : vehicle_(&vehicle)
 {
     const CoreSignals& cs = vehicle.core;
     kept_ = vehicle.read_by_components;
@@ -20,7 +21,7 @@ StagePlan::StagePlan(const Vehicle& vehicle, TableHint* hints, std::uint32_t sta
     for (const auto& c : vehicle.components) {
         const bool makes_something = c->group() != ForceGroup::none || c->state_count > 0;
         StageSlot slot{c.get(), state_base + c->state_offset, c->discrete_offset,
-                       hints + c->hint_offset, c->group(), c->maps_signals(), true};
+                       hints + c->hint_offset, held + c->held_offset, c->group(), c->maps_signals(), true};
         if (makes_something || c->output_count > 0) {
             full_.push_back(slot);
             step_end_.push_back(slot);

@@ -25,6 +25,7 @@ struct StageSlot {
     std::uint32_t state_offset;    // into the whole state vector
     std::uint32_t discrete_offset; // into z
     TableHint* hints;              // its own (they must outlive the plan)
+    double* held;                  // its own held values (ComponentIo::held; the same)
     ForceGroup group;
     bool maps_signals;             // Component::maps_signals: called through evaluate_signals
     bool outputs_wanted;           // ComponentIo::outputs_wanted
@@ -33,9 +34,9 @@ struct StageSlot {
 class StagePlan {
 public:
     StagePlan() = default;
-    // `hints`: the simulation's table hints, the components' first; `state_base`: where the
-    // components' states start in the state vector.
-    StagePlan(const Vehicle& vehicle, TableHint* hints, std::uint32_t state_base);
+    // `hints`: the simulation's table hints, the components' first; `held`: its held values;
+    // `state_base`: where the components' states start in the state vector.
+    StagePlan(const Vehicle& vehicle, TableHint* hints, double* held, std::uint32_t state_base);
 
     const std::vector<StageSlot>& slots(StageKind kind) const
     {

@@ -82,8 +82,12 @@ std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, c
 
     const auto components = root.child("components");
     BuildContext ctx(vehicle->signals);
-    std::vector<bool> constant_signal; // by SignalId, as far as the components read so far
     std::vector<std::pair<std::size_t, std::size_t>> component_reads; // each one's range of ctx.reads()
+    // Constant over a step: the inputs (all declared by now), and the outputs of pure components that
+    // are sampled or read only such signals (marked as each is built below).
+    for (SignalId id = 0; id < vehicle->signals.size(); ++id)
+        if (vehicle->signals.info(id).access == SignalAccess::input)
+            ctx.mark_step_constant(id, true);
     if (components) {
         for (const auto& node : components->all_children()) {
             const std::string kind(node.name());
@@ -103,6 +107,7 @@ std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, c
             const auto states_before = ctx.state_count();
             const auto hints_before = ctx.hint_count();
             const auto discrete_before = ctx.discrete_count();
+            const auto held_before = ctx.held_count();
             auto component = (*factory)(node, ctx);
             component->state_offset = states_before;
             component->state_count = ctx.state_count() - states_before;
@@ -110,21 +115,17 @@ std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, c
             component->hint_count = ctx.hint_count() - hints_before;
             component->discrete_offset = discrete_before;
             component->discrete_count = ctx.discrete_count() - discrete_before;
+            component->held_offset = held_before;
+            component->held_count = ctx.held_count() - held_before;
             component->output_offset = static_cast<SignalId>(signals_before);
             component->output_count = static_cast<SignalId>(vehicle->signals.size() - signals_before);
-            // Constant over a step: inputs, and the outputs of pure components that are sampled or read
-            // only those.
-            constant_signal.resize(vehicle->signals.size(), false);
-            for (SignalId id = 0; id < signals_before; ++id)
-                if (vehicle->signals.info(id).access == SignalAccess::input)
-                    constant_signal[id] = true;
             bool constant = component->pure() && component->state_count == 0;
             for (auto r = reads_before; r < ctx.reads().size() && !component->sampled(); ++r)
-                constant = constant && constant_signal[ctx.reads()[r]];
+                constant = constant && ctx.step_constant(ctx.reads()[r]);
             component_reads.emplace_back(reads_before, ctx.reads().size());
             component->step_constant = constant;
             for (SignalId id = signals_before; id < vehicle->signals.size(); ++id)
-                constant_signal[id] = constant;
+                ctx.mark_step_constant(id, constant);
             vehicle->components.push_back(std::move(component));
         }
     }
@@ -133,6 +134,7 @@ std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, c
     vehicle->component_state_info = ctx.states();
     vehicle->component_states = ctx.state_count();
     vehicle->component_hints = ctx.hint_count();
+    vehicle->component_held = ctx.held_count();
     vehicle->needs_local_frame = ctx.local_frame_required() || !vehicle->limits.points.empty();
     for (SignalId id : ctx.derived_reads())
         vehicle->derived_stage_groups |= derived_group(vehicle->core, id);

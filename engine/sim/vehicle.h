@@ -26,6 +26,7 @@ public:
     std::vector<BuildContext::StateInfo> component_state_info; // in state-vector order after the rigid body
     std::uint32_t component_states = 0;
     std::uint32_t component_hints = 0;
+    std::uint32_t component_held = 0; // BuildContext::add_held
     std::vector<std::string> discrete_names; // discrete states, in order
     bool has_discrete = false;
     bool needs_local_frame = false; // some component reads FlightView::ned2bas

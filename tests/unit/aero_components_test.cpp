@@ -255,6 +255,82 @@ TEST_CASE("compressibility multiplies drag by 1/sqrt(1 - M^2), with M clamped at
     }
 }
 
+TEST_CASE("a fuselage that makes drag alone pushes against its local air velocity, in every RK4 stage", "[aero]")
+{
+    // The same drag at an arm, once alone (no angles found: drag_loads) and once beside a zero lift
+    // coefficient (the general path through T(alpha, beta) of eq. 2.59). The two must fly alike.
+    const std::string arm = "<aero_center unit=\"m\">-3 1 0.5</aero_center><drag><constant>0.3</constant></drag>";
+    const auto alone = load_text(simple_aircraft("<fuselage name=\"body\"><area unit=\"m2\">2</area>" + arm + "</fuselage>"));
+    const auto general = load_text(simple_aircraft("<fuselage name=\"body\"><area unit=\"m2\">2</area>" + arm +
+                                                   "<lift><constant>0</constant></lift></fuselage>"));
+    InitialConditions ic;
+    ic.position.h = 1000.0;
+    ic.vel_ned = air_velocity(speed, 8 * deg, -5 * deg);
+    ic.rates_bas = Vec3(0.4, -0.3, 0.2);
+    Simulation a(alone, Environment{}, 0.01), g(general, Environment{}, 0.01);
+    a.reset(ic);
+    g.reset(ic);
+    const auto& cs = alone->core;
+    // At the start: F = -q S C_D V/|V| of the local velocity V = V_O + omega x r (eq. 2.50), M = r x F.
+    const Vec3 r(-3, 1, 0.5);
+    const Vec3 v_local = ic.vel_ned + ic.rates_bas.cross(r);
+    const double q = 0.5 * a.signal(cs.density) * v_local.squaredNorm();
+    const Vec3 f_expected = -q * 2.0 * 0.3 * v_local.normalized();
+    const Vec3 m_expected = r.cross(f_expected);
+    for (int i = 0; i < 3; ++i) {
+        CHECK(a.signal(cs.aero_force[i]) == Approx(f_expected[i]).epsilon(1e-12));
+        CHECK(a.signal(cs.aero_moment[i]) == Approx(m_expected[i]).epsilon(1e-12));
+    }
+    for (int step = 0; step < 200; ++step) {
+        REQUIRE(a.step());
+        REQUIRE(g.step());
+    }
+    const std::vector<double> xa = a.state(), xg = g.state();
+    REQUIRE(xa.size() == xg.size());
+    for (std::size_t i = 0; i < xa.size(); ++i)
+        CHECK(xa[i] == Approx(xg[i]).epsilon(1e-12).margin(1e-12));
+    // The drag's moment changed the rates by far more than the tolerance: the flights compared moved.
+    CHECK((Vec3(xa[rigid::omg], xa[rigid::omg + 1], xa[rigid::omg + 2]) - ic.rates_bas).norm() > 0.1);
+}
+
+TEST_CASE("a held elevator term follows an input set between steps", "[aero]")
+{
+    // The elevator's terms are held through a step's stages (an input is constant over a step). An
+    // input set between steps must be in the next step's stages: a flight that sets it mid-way ends
+    // where one started afresh from that state with the new setting ends, to the bit.
+    const auto vehicle = load_text(simple_aircraft(
+        "<stabilizer name=\"tail\" type=\"horizontal\"><area unit=\"m2\">2</area>"
+        "<aero_center unit=\"m\">-4 0 0</aero_center><lift><derivative of=\"alpha\">4</derivative>"
+        "<derivative of=\"controls/elevator\">3</derivative></lift></stabilizer>",
+        "<signal name=\"controls/elevator\" unit=\"rad\"/>"));
+    REQUIRE(vehicle->components[0]->held_count == 6);
+    const SignalId elevator = *vehicle->signals.find("controls/elevator");
+    InitialConditions ic;
+    ic.position.h = 1000.0;
+    ic.vel_ned = air_velocity(speed, 2 * deg);
+    Simulation a(vehicle, Environment{}, 0.01), b(vehicle, Environment{}, 0.01);
+    a.reset(ic);
+    a.set_input(elevator, 0.05);
+    for (int i = 0; i < 50; ++i)
+        REQUIRE(a.step());
+    b.reset(ic);
+    b.set_state(a.state());
+    a.set_input(elevator, -0.1);
+    b.set_input(elevator, -0.1);
+    for (int i = 0; i < 50; ++i) {
+        REQUIRE(a.step());
+        REQUIRE(b.step());
+    }
+    CHECK(a.state() == b.state());
+    // And the setting made a difference the comparison would see.
+    Simulation c(vehicle, Environment{}, 0.01);
+    c.reset(ic);
+    c.set_input(elevator, 0.05);
+    for (int i = 0; i < 100; ++i)
+        REQUIRE(c.step());
+    CHECK(std::abs(c.state()[rigid::omg + 1] - a.state()[rigid::omg + 1]) > 1e-3);
+}
+
 TEST_CASE("over the full range of alpha and beta the loads are finite and drag takes energy from the flow", "[aero]")
 {
     Probe p(load_vehicle(c172_aero_file(), aero_registry()));

@@ -83,12 +83,12 @@ TEST_CASE("compiled coefficients equal the terms summed per coefficient, with sh
     c[4].terms = {constant, table1(3, 5, CoefficientVariable::Kind::alpha), damping};
 
     const CoefficientProgram program(c, tables);
-    // The program reads the tables' arrays through pointers: more tables read afterwards (a wing's
+    // The program reads the tables' breakpoints through pointers: more tables read afterwards (a wing's
     // per-half increments) move the Table1Ds as the vector grows, but not their arrays.
-    const double* drag_values = tables.t1[0].y().data();
+    const double* alpha_breakpoints = tables.t1[0].x().data();
     for (int k = 0; k < 100; ++k)
         tables.t1.emplace_back(alpha_x, std::vector<double>(alpha_x.size(), 1e9));
-    REQUIRE(tables.t1[0].y().data() == drag_values);
+    REQUIRE(tables.t1[0].x().data() == alpha_breakpoints);
     static_assert(!std::is_copy_constructible_v<CoefficientTables>,
                   "a copy would leave programs pointing into the original");
     std::mt19937_64 rng(11);
@@ -110,4 +110,71 @@ TEST_CASE("compiled coefficients equal the terms summed per coefficient, with sh
             REQUIRE(out[k] == Approx(want[k]).margin(1e-15));
         }
     }
+}
+
+TEST_CASE("terms of step-constant signals alone are held: summed when asked, reused in the stages", "[aero]")
+{
+    CoefficientTables tables;
+    const std::vector<double> alpha_x{-0.5, 0.0, 0.5};
+    tables.t1.emplace_back(alpha_x, std::vector<double>{0.9, 0.02, 1.1});                          // drag of alpha
+    tables.t1.emplace_back(std::vector<double>{-0.4, 0.0, 0.4}, std::vector<double>{0.2, 0.0, 0.15}); // of elevator
+    double signals[2] = {0.1, 0.3}; // [0] elevator (step-constant), [1] a signal that is not
+    CoefficientVariable elevator, other;
+    elevator.kind = other.kind = CoefficientVariable::Kind::signal;
+    elevator.signal = 0;
+    other.signal = 1;
+    Coefficient c[6];
+    c[0].terms = {table1(0, 0, CoefficientVariable::Kind::alpha), table1(1, 1, CoefficientVariable::Kind::alpha)};
+    c[0].terms[1].vars[0] = elevator;
+    CoefficientTerm lift_elevator; // dC_L/d elevator, held
+    lift_elevator.kind = CoefficientTerm::Kind::derivative;
+    lift_elevator.gain = 3.0;
+    lift_elevator.vars[0] = elevator;
+    CoefficientTerm lift_other = lift_elevator; // the same times a varying signal: not held
+    lift_other.multiplied = true;
+    lift_other.factor = other;
+    CoefficientTerm damping; // reads the rates: never held
+    damping.kind = CoefficientTerm::Kind::damping;
+    damping.gain = -2.0;
+    c[2].terms = {lift_elevator, lift_other, damping};
+
+    const auto constant = [](SignalId id) { return id == 0; };
+    const CoefficientProgram program(c, tables, constant);
+    REQUIRE(program.held_count() == 6);
+    CHECK(CoefficientProgram(c, tables).held_count() == 0); // no predicate, nothing held
+    Coefficient alpha_only[6];
+    alpha_only[0].terms = {table1(0, 0, CoefficientVariable::Kind::alpha)};
+    alpha_only[2].terms = {damping};
+    CHECK(CoefficientProgram(alpha_only, tables, [](SignalId) { return true; }).held_count() == 0);
+
+    std::vector<TableHint> hints(2, 0), hints_terms(2, 0);
+    const auto terms = [&](const CoefficientInputs& in, int k) { return c[k].evaluate(in, tables, hints_terms.data()); };
+    CoefficientInputs in;
+    in.signals = signals;
+    in.alpha = 0.2;
+    in.rate_hat[0] = 0.01;
+    double held[6], out[6] = {};
+    program.add_to(in, tables, hints.data(), held, false, out);
+    CHECK(out[0] == Approx(terms(in, 0)).margin(1e-15));
+    CHECK(out[2] == Approx(terms(in, 2)).margin(1e-15));
+    CHECK(held[2] == Approx(3.0 * 0.1).margin(1e-15));
+
+    // A stage reuses the held sums: had the elevator changed (it cannot in a step), the stage would still
+    // add the old terms, while the alpha table, the varying product and the damping follow their inputs.
+    const double old_drag_elevator = 0.15 * 0.1 / 0.4, old_lift_elevator = 3.0 * 0.1;
+    signals[0] = 0.4;
+    signals[1] = -0.5;
+    in.alpha = -0.1;
+    in.rate_hat[0] = 0.02;
+    double stage[6] = {};
+    program.add_to(in, tables, hints.data(), held, true, stage);
+    const double drag_alpha = 0.02 + (0.9 - 0.02) * 0.2; // alpha = -0.1 on [-0.5, 0]
+    CHECK(stage[0] == Approx(drag_alpha + old_drag_elevator).margin(1e-15));
+    CHECK(stage[2] == Approx(old_lift_elevator + 3.0 * 0.4 * -0.5 + -2.0 * 0.02).margin(1e-15));
+    // Asked afresh, it sums the new elevator's terms and stores them.
+    double fresh[6] = {};
+    program.add_to(in, tables, hints.data(), held, false, fresh);
+    CHECK(fresh[0] == Approx(terms(in, 0)).margin(1e-15));
+    CHECK(fresh[2] == Approx(terms(in, 2)).margin(1e-15));
+    CHECK(held[2] == Approx(3.0 * 0.4).margin(1e-15));
 }

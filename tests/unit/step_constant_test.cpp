@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <string>
 
@@ -65,4 +66,21 @@ TEST_CASE("a rate limiter reads the stage's time, so it and what it feeds are ne
     const auto constant = step_constant(*load_vehicle(path));
     fs::remove(path);
     CHECK(constant == std::set<std::string>{"g"});
+}
+
+TEST_CASE("the C172's control-surface terms are held through a step's stages, its angle terms are not",
+          "[step-constant]")
+{
+    const auto v = load_vehicle(std::filesystem::path(KESTREL_SOURCE_DIR) / "aircraft/c172/c172.xml");
+    std::map<std::string, std::uint32_t> held;
+    for (const auto& c : v->components)
+        held[c->name()] = c->held_count;
+    // Six sums per program: the aileron's roll on each half-wing, the elevator's and trim's on the
+    // horizontal tail, the rudder's on the fin. The gear's drag is a constant, folded at load.
+    CHECK(held["wing"] == 12);
+    CHECK(held["horizontal-tail"] == 6);
+    CHECK(held["vertical-tail"] == 6);
+    CHECK(held["gear-drag"] == 0);
+    CHECK(held["engine"] == 0);
+    CHECK(v->component_held == 24);
 }

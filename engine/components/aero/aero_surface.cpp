@@ -29,7 +29,7 @@ CoefficientSet read_coefficient_set(const XmlNode& node, BuildContext& ctx, Coef
             element->fail(std::string("<") + coefficient_element[i] + "> is not allowed here: " + why_not);
         set.c[i] = read_coefficient(*element, ctx, tables, next_hint);
     }
-    set.program = CoefficientProgram(set.c, tables);
+    set.program = CoefficientProgram(set.c, tables, step_constant_in(ctx));
     return set;
 }
 

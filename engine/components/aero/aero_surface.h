@@ -40,16 +40,20 @@ struct CoefficientSet {
     }
     // True if any coefficient has a <damping rate="…"> term on that rate axis (0 p, 1 q, 2 r).
     bool damps(int rate_axis) const;
-    CoefficientProgram program; // the terms of all six, compiled (set by read_coefficient_set)
-    // Adds each present coefficient to out[i].
-    void add_to(const CoefficientInputs& in, const CoefficientTables& tables, TableHint* hints, double out[6]) const
+    // The terms of all six, compiled (set by read_coefficient_set); the component that evaluates it
+    // reserves its held values (BuildContext::add_held of program.held_count()).
+    CoefficientProgram program;
+    // Adds each present coefficient to out[i] (CoefficientProgram::add_to).
+    void add_to(const CoefficientInputs& in, const CoefficientTables& tables, TableHint* hints, double* held,
+                bool reuse, double out[6]) const
     {
-        program.add_to(in, tables, hints, out);
+        program.add_to(in, tables, hints, held, reuse, out);
     }
 };
 
 // Reads those of <drag> <side> <lift> <roll> <pitch> <yaw> under `node` whose bit (1 << index) is in
-// `allowed`; a present one that is not allowed fails at itself with `why_not`.
+// `allowed`; a present one that is not allowed fails at itself with `why_not`. Terms of signals that
+// ctx finds step-constant are held (CoefficientProgram).
 CoefficientSet read_coefficient_set(const XmlNode& node, BuildContext& ctx, CoefficientTables& tables,
                                     std::uint32_t& next_hint, unsigned allowed = 0x3f, const char* why_not = "");
 
@@ -72,6 +76,18 @@ inline LocalFlow local_flow(const FlightView& flight, const Vec3& r_bas, bool ne
         f.alpha = angle_of_attack(f.angles);
     if (need_beta)
         f.beta = sideslip_angle(f.angles);
+    f.qbar = 0.5 * flight.air.density * f.angles.airspeed * f.angles.airspeed;
+    f.mach = f.angles.airspeed / flight.air.speed_of_sound;
+    return f;
+}
+
+// The local velocity, airspeed, dynamic pressure and Mach number of local_flow, without the angles and
+// their sines and cosines: all a surface that makes drag alone needs (see drag_loads).
+inline LocalFlow local_speed(const FlightView& flight, const Vec3& r_bas)
+{
+    LocalFlow f;
+    f.vel_bas = flight.vel_air_bas + flight.omg_rel_bas.cross(r_bas);
+    f.angles.airspeed = f.vel_bas.norm();
     f.qbar = 0.5 * flight.air.density * f.angles.airspeed * f.angles.airspeed;
     f.mach = f.angles.airspeed / flight.air.speed_of_sound;
     return f;
@@ -133,6 +149,18 @@ inline ForceMoment surface_loads(const LocalFlow& flow, const Vec3& r_ac_bas, do
     return fm;
 }
 
+// Eq. 2.53 and 2.59 for drag alone: T(α, β)·[D, 0, 0] is −D·V/|V| (at V = 0 the body's x axis, as
+// air_angles has it, where the drag is 0 anyway), and the moment about O is its arm alone (eq. 2.62).
+inline ForceMoment drag_loads(const LocalFlow& flow, const Vec3& r_ac_bas, double area, double c_drag)
+{
+    ForceMoment fm;
+    const double drag = flow.qbar * area * c_drag;
+    const double v = flow.angles.airspeed;
+    fm.for_bas = v > 0.0 ? Vec3(flow.vel_bas * (-drag / v)) : Vec3(-drag, 0.0, 0.0);
+    fm.mom_bas = r_ac_bas.cross(fm.for_bas);
+    return fm;
+}
+
 // The inputs of a surface's coefficients at its local flow (rates left for the caller).
 inline CoefficientInputs coefficient_inputs(const LocalFlow& flow, const FlightView& flight)
 {
@@ -152,6 +180,12 @@ inline void apply_section_flow(const LocalFlow& flow, double coef[6])
     const double c2 = flow.angles.cos_beta * flow.angles.cos_beta;
     coef[c_lift] *= c2;
     coef[c_pitch] *= c2;
+}
+
+// The program's predicate for the signals ctx knows to be constant over a step (at load only).
+inline CoefficientProgram::StepConstant step_constant_in(const BuildContext& ctx)
+{
+    return [&ctx](SignalId id) { return ctx.step_constant(id); };
 }
 
 // Rejects <damping> terms whose reference length is missing (length ≤ 0), at the coefficient.

@@ -28,10 +28,12 @@ public:
         coefficients_ = read_coefficient_set(node, ctx, tables_, hint);
         uses_alpha_ = coefficients_.uses(CoefficientVariable::Kind::alpha);
         uses_beta_ = coefficients_.uses(CoefficientVariable::Kind::beta);
+        drag_only_ = !coefficients_.present(c_side) && !coefficients_.present(c_lift) && !coefficients_.any_moment();
         if (coefficients_.any_moment() && !(length_ > 0.0))
             node.fail("a moment coefficient (<roll>, <pitch> or <yaw>) needs a positive <length>, the reference "
                       "length of all three moments");
         require_damping_lengths(node, coefficients_, length_, length_, "length", "length");
+        ctx.add_held(coefficients_.program.held_count());
         ground_.read(node, ctx, hint);
         compressibility_.read(node);
 
@@ -44,21 +46,24 @@ public:
 
     void evaluate(const FlightView& flight, const ComponentIo& io, ForceMoment& out) const override
     {
-        const LocalFlow flow = local_flow(flight, r_ac_, uses_alpha_ || flight.want(out_alpha_),
-                                          uses_beta_ || flight.want(out_beta_));
+        const bool need_alpha = uses_alpha_ || flight.want(out_alpha_), need_beta = uses_beta_ || flight.want(out_beta_);
+        const LocalFlow flow = drag_only_ && !need_alpha && !need_beta ? local_speed(flight, r_ac_)
+                                                                         : local_flow(flight, r_ac_, need_alpha, need_beta);
         CoefficientInputs in = coefficient_inputs(flow, flight);
         const double rate_scale = length_ / (2.0 * std::max(flow.angles.airspeed, min_airspeed_));
         for (int i = 0; i < 3; ++i)
             in.rate_hat[i] = flight.omg_rel_bas[i] * rate_scale;
 
         double coef[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        coefficients_.add_to(in, tables_, io.hints, coef);
+        coefficients_.add_to(in, tables_, io.hints, io.held, flight.inner_stage, coef);
         double ge_lift = 1.0, ge_drag = 1.0;
         ground_.factors(flight.height_agl, io.hints, ge_lift, ge_drag);
         coef[c_lift] *= ge_lift;
         coef[c_drag] *= ge_drag * compressibility_.drag_factor(flow.mach);
 
-        out = surface_loads(flow, r_ac_, area_, length_, coef);
+        // Drag alone acts against the local air velocity: T(α, β) of eq. 2.59 applied to [C_D, 0, 0]
+        // is −V/|V|, so no angle is needed.
+        out = drag_only_ ? drag_loads(flow, r_ac_, area_, coef[c_drag]) : surface_loads(flow, r_ac_, area_, length_, coef);
         if (!io.outputs_wanted)
             return;
         loads_.write(io.signals, out);
@@ -70,6 +75,7 @@ public:
 private:
     double area_ = 0.0, length_ = 0.0, min_airspeed_ = 0.1;
     bool uses_alpha_ = false, uses_beta_ = false; // by the coefficients
+    bool drag_only_ = false;                      // no side force, lift or moment coefficient
     Vec3 r_ac_ = Vec3::Zero();
     CoefficientTables tables_;
     CoefficientSet coefficients_;

@@ -49,6 +49,7 @@ public:
             if (coefficients_.damps(axis))
                 node.fail("a stabilizer takes no <damping> terms: its damping comes from its local velocity "
                           "V + Ω × r (eq. 2.50)");
+        ctx.add_held(coefficients_.program.held_count()); // the elevator's or rudder's terms
         ground_.read(node, ctx, hint);
         compressibility_.read(node);
 
@@ -86,7 +87,7 @@ public:
         }
 
         double coef[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        coefficients_.add_to(in, tables_, io.hints, coef);
+        coefficients_.add_to(in, tables_, io.hints, io.held, flight.inner_stage, coef);
         double ge_lift = 1.0, ge_drag = 1.0;
         ground_.factors(flight.height_agl, io.hints, ge_lift, ge_drag);
         coef[c_lift] *= ge_lift;

@@ -13,7 +13,7 @@ namespace {
 // One half-wing's coefficients as one program: the whole wing's terms on that half's hints (the right
 // half's follow the left's) and the half's own increments, so that each half runs one program.
 CoefficientProgram half_program(const CoefficientSet& shared, const CoefficientSet& own, std::uint32_t hint_offset,
-                                const CoefficientTables& tables)
+                                const CoefficientTables& tables, const BuildContext& ctx)
 {
     Coefficient merged[6];
     for (int i = 0; i < 6; ++i) {
@@ -22,7 +22,7 @@ CoefficientProgram half_program(const CoefficientSet& shared, const CoefficientS
             t.hint += hint_offset;
         merged[i].terms.insert(merged[i].terms.end(), own.c[i].terms.begin(), own.c[i].terms.end());
     }
-    return CoefficientProgram(merged, tables);
+    return CoefficientProgram(merged, tables, step_constant_in(ctx));
 }
 
 class TailOff final : public Component {
@@ -69,7 +69,10 @@ public:
             require_damping_lengths(half, extra[s], span_, mac_, "span", "mac");
         }
         for (int s = 0; s < 2; ++s)
-            program_[s] = half_program(shared, extra[s], s == 0 ? 0 : shared_hints, tables_);
+            program_[s] = half_program(shared, extra[s], s == 0 ? 0 : shared_hints, tables_, ctx);
+        // The aileron's terms, held through a step: the left half's sums first, then the right's.
+        right_held_ = program_[0].held_count();
+        ctx.add_held(right_held_ + program_[1].held_count());
         require_damping_lengths(node, shared, span_, mac_, "span", "mac");
         for (const auto* set : {&shared, &extra[0], &extra[1]}) {
             uses_alpha_ = uses_alpha_ || set->uses(CoefficientVariable::Kind::alpha);
@@ -113,7 +116,7 @@ public:
             in.rate_hat[2] = flight.omg_rel_bas.z() * span_ / two_v;
 
             double coef[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-            program_[s].add_to(in, tables_, io.hints, coef);
+            program_[s].add_to(in, tables_, io.hints, io.held + (s == 0 ? 0 : right_held_), flight.inner_stage, coef);
             coef[c_lift] *= ge_lift;
             coef[c_drag] *= ge_drag * compressibility_.drag_factor(flow.mach);
 
@@ -146,6 +149,7 @@ private:
     Vec3 r_ac_[2] = {Vec3::Zero(), Vec3::Zero()}; // left, right
     CoefficientTables tables_;
     CoefficientProgram program_[2]; // per half: half_program
+    std::uint32_t right_held_ = 0;  // where the right half's held sums start in ComponentIo::held
     GroundEffect ground_;
     Compressibility compressibility_;
     LoadSignals loads_;
