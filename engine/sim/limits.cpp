@@ -2,6 +2,7 @@
 
 #include "xml/document.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace kestrel {
@@ -9,6 +10,7 @@ namespace kestrel {
 Limits read_limits(const XmlNode& node)
 {
     Limits limits;
+    limits.reach = 0.0;
     for (const auto& p : node.children("structure_point")) {
         StructurePoint point;
         point.name = p.required_attribute("name");
@@ -17,6 +19,7 @@ Limits read_limits(const XmlNode& node)
                 p.fail("a structure point named '" + point.name + "' already exists");
         point.r_bas = p.vector3(dim::length);
         limits.points.push_back(point);
+        limits.reach = std::max(limits.reach, point.r_bas.norm());
     }
     if (auto v = node.child("max_calibrated_airspeed")) {
         limits.max_calibrated_airspeed = v->quantity(dim::velocity);
@@ -46,7 +49,9 @@ LimitCheck check_limits(const Limits& limits, const Vec3& ground_up_bas, double 
                         double calibrated_airspeed, double load_factor)
 {
     LimitCheck c;
-    for (std::size_t i = 0; i < limits.points.size(); ++i) {
+    // A point is at ground_distance + up·r, and |up·r| <= |r|: in flight none can touch.
+    const std::size_t points = ground_distance > limits.reach ? 0 : limits.points.size();
+    for (std::size_t i = 0; i < points; ++i) {
         const double height = ground_distance + ground_up_bas.dot(limits.points[i].r_bas);
         if (height <= 0.0 && -height >= c.contact_depth) {
             c.contact_point = static_cast<int>(i);

@@ -6,6 +6,7 @@
 
 #include "math/rotation.h"
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,6 +22,9 @@ struct StructurePoint {
 
 struct Limits {
     std::vector<StructurePoint> points;
+    // The largest |r| of the points, set by read_limits: none touches while the ground is farther [m].
+    // Unknown (infinite) in a Limits built by hand, so that every point is checked.
+    double reach = std::numeric_limits<double>::infinity();
     std::optional<double> max_calibrated_airspeed; // [m/s]
     std::optional<double> min_load_factor, max_load_factor; // normal load factor, in g0
     bool empty() const { return points.empty() && !max_calibrated_airspeed && !min_load_factor && !max_load_factor; }

@@ -84,6 +84,11 @@ TEST_CASE("the C172 parked on its wheels clears the ground at every structure po
     CHECK(sim.limit_check().contact_point == -1);
     const auto& points = s.vehicle->limits.points;
     REQUIRE(points.size() == 9);
+    double reach = 0.0; // what read_limits must find: the farthest point from the reference point
+    for (const auto& p : points)
+        reach = std::max(reach, p.r_bas.norm());
+    CHECK(s.vehicle->limits.reach == reach);
+    CHECK(reach > 5.0); // a wingtip
     INFO("pitch " << sim.signal(s.vehicle->core.pitch) / deg << " deg, height " << sim.signal(s.vehicle->core.height_agl));
     for (const auto& p : points) {
         INFO(p.name << " clears the ground by " << clearance(sim, p.r_bas) << " m");
@@ -197,6 +202,12 @@ TEST_CASE("check_limits names the deepest point and the limits broken, and nothi
     CHECK(all.overspeed);
     CHECK(all.over_g);
     CHECK(describe(limits, all).find("; normal load factor -2.00 g outside -1.50 to 3.80 g") != std::string::npos);
+    // With the reach read_limits finds (the tail's 4.005 m), a ground farther than it skips the points,
+    // and one just within it still finds the tail at -4.0 m, pitched 90 degrees nose up.
+    limits.reach = Vec3(-4.0, 0.0, 0.2).norm();
+    const Vec3 nose_up_bas(1.0, 0.0, 0.0); // the ground's normal along body x: the tail points down
+    CHECK(check_limits(limits, nose_up_bas, 3.9, 79.0, 1.0).contact_point == 1);
+    CHECK(check_limits(limits, nose_up_bas, 4.01, 79.0, 1.0).contact_point == -1);
 }
 
 TEST_CASE("a bad <limits> is refused with its file, line and element", "[limits]")
