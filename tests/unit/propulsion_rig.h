@@ -135,6 +135,7 @@ struct Stand {
     const Component* engine = nullptr;
     std::vector<double> signals, x, xdot;
     std::vector<TableHint> hints;
+    std::vector<double> held; // ComponentIo::held: every evaluation here is a step's first (written)
     StandardAtmosphere1976 atmosphere;
 
     explicit Stand(const std::string& xml = c172_xml()) : vehicle(load(xml))
@@ -146,6 +147,7 @@ struct Stand {
         x.assign(vehicle->component_states, 0.0);
         xdot.assign(vehicle->component_states, 0.0);
         hints.assign(vehicle->component_hints, 0);
+        held.assign(vehicle->component_held, 0.0);
     }
     double& sig(const std::string& name) { return signals.at(*vehicle->signals.find(name)); }
     double out(const std::string& what) { return sig("propulsion/engine/" + what); }
@@ -162,7 +164,8 @@ struct Stand {
         view.wanted = vehicle->every_signal.data();
         x[engine->state_offset] = shaft_rpm * rpm;
         ComponentIo io{x.data() + engine->state_offset, xdot.data() + engine->state_offset,
-                       hints.data() + engine->hint_offset, nullptr, signals.data()};
+                       hints.data() + engine->hint_offset, nullptr, signals.data(),
+                       held.data() + engine->held_offset};
         ForceMoment fm;
         engine->evaluate(view, io, fm);
         return fm;

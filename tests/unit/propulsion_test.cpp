@@ -340,3 +340,44 @@ TEST_CASE("a throttle map sets the manifold pressure in proportion, with the pri
     CHECK(mapped_manifold_pressure(0.1, 2300.0, p0, k_idle) == Approx(k_idle * p0));
     CHECK(mapped_manifold_pressure(1.0, 0.0, p0, k_idle) == Approx(p0));
 }
+
+TEST_CASE("the lever settings are held through a step when both levers are constant over it, and fly the same",
+          "[propulsion]")
+{
+    // A rate limiter reads the stage's time, so a throttle through it is not constant over a step; with
+    // a rate no lever movement reaches, its output is its input, and the two engines must agree.
+    const std::string limiter = R"(<rate_limiter name="lever"><input>controls/throttle</input>)"
+                                R"(<rising unit="1/s">1e6</rising><falling unit="1/s">1e6</falling></rate_limiter>)";
+    const auto held = load(c172_xml());
+    const auto followed = load(sub(c172_xml("", "", R"(throttle="fcs/lever" mixture="controls/mixture")"),
+                                   "<piston_engine", limiter + "\n    <piston_engine"));
+    const auto engine_of = [](const Vehicle& v) -> const Component& {
+        for (const auto& c : v.components)
+            if (c->name() == "engine")
+                return *c;
+        FAIL("no engine");
+        return *v.components.front();
+    };
+    REQUIRE(engine_of(*held).held_count == 3);
+    REQUIRE(engine_of(*followed).held_count == 0);
+
+    InitialConditions ic;
+    ic.position.h = 500.0;
+    ic.vel_ned = Vec3(50.0, 0.0, 0.0);
+    Simulation a(held, Environment{}, 0.01), b(followed, Environment{}, 0.01);
+    a.reset(ic);
+    b.reset(ic);
+    const SignalId throttle_a = *held->signals.find("controls/throttle");
+    const SignalId throttle_b = *followed->signals.find("controls/throttle");
+    const SignalId rpm_a = *held->signals.find("propulsion/engine/rpm");
+    const SignalId rpm_b = *followed->signals.find("propulsion/engine/rpm");
+    for (int i = 0; i < 300; ++i) {
+        const double throttle = i < 100 ? 0.4 : i < 200 ? 1.0 : 0.2; // moved between steps
+        a.set_input(throttle_a, throttle);
+        b.set_input(throttle_b, throttle);
+        REQUIRE(a.step());
+        REQUIRE(b.step());
+        REQUIRE(a.signal(rpm_a) == Approx(b.signal(rpm_b)).epsilon(1e-13));
+    }
+    CHECK(a.signal(rpm_a) < 2000.0 * rpm); // the closed throttle slowed the shaft from its initial 2000 rpm
+}

@@ -76,11 +76,12 @@ TEST_CASE("the C172's control-surface terms are held through a step's stages, it
     for (const auto& c : v->components)
         held[c->name()] = c->held_count;
     // Six sums per program: the aileron's roll on each half-wing, the elevator's and trim's on the
-    // horizontal tail, the rudder's on the fin. The gear's drag is a constant, folded at load.
+    // horizontal tail, the rudder's on the fin. The gear's drag is a constant, folded at load. The
+    // engine's throttle (a sampled autothrottle's sum) and mixture: the three lever settings.
     CHECK(held["wing"] == 12);
     CHECK(held["horizontal-tail"] == 6);
     CHECK(held["vertical-tail"] == 6);
     CHECK(held["gear-drag"] == 0);
-    CHECK(held["engine"] == 0);
-    CHECK(v->component_held == 24);
+    CHECK(held["engine"] == 3);
+    CHECK(v->component_held == 27);
 }

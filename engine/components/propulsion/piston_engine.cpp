@@ -69,6 +69,10 @@ public:
         const std::string p = "propulsion/" + name() + "/";
         ctx.add_states({{p + "shaft-speed", dim::angular_velocity}});
         ctx.add_hints(7); // engine 0-1, propeller 2-5, throttle map 6
+        // Levers constant over a step (inputs, sampled laws) are looked up once a step.
+        levers_held_ = ctx.step_constant(throttle_) && ctx.step_constant(mixture_);
+        if (levers_held_)
+            ctx.add_held(3);
         auto out = [&](const char* what, const Dimension& d, const char* description) {
             return ctx.add_output(node, p + what, d, description);
         };
@@ -99,15 +103,24 @@ public:
     {
         const double* sig = flight.signals;
         const double omega = std::max(io.x[0], 0.0);
+        EngineLevers levers;
+        if (levers_held_ && flight.inner_stage) {
+            levers = {io.held[0], io.held[1], io.held[2]};
+        } else {
+            levers = engine_levers(engine_, sig[throttle_], sig[mixture_], io.hints);
+            if (levers_held_) {
+                io.held[0] = levers.throttle;
+                io.held[1] = levers.map_ratio;
+                io.held[2] = levers.sea_level_far;
+            }
+        }
         EngineInputs in;
-        in.throttle = sig[throttle_];
-        in.mixture = sig[mixture_];
         in.rpm = omega * rad_s_to_rpm;
         in.pressure = flight.air.pressure;
         in.density = flight.air.density;
         in.temperature = flight.air.temperature;
         in.fuel = !has_fuel_signal_ || sig[fuel_] > 0.5;
-        const EnginePoint e = evaluate_engine(engine_, in, io.hints);
+        const EnginePoint e = evaluate_engine(engine_, levers, in, io.hints);
         const double q_engine = e.power / std::max(omega, min_torque_speed);
 
         // The air reaches the disc with the body's air-relative velocity at the hub.
@@ -157,6 +170,7 @@ private:
     double initial_speed_ = 0.0; // engine shaft [rad/s]
     SignalId throttle_ = 0, mixture_ = 0, fuel_ = 0;
     bool has_fuel_signal_ = false;
+    bool levers_held_ = false; // EngineLevers in ComponentIo::held
     struct Outputs {
         SignalId rpm, prop_rpm, map, far, power_factor, power, engine_torque, fuel_flow, thrust, prop_torque,
             prop_power, advance_ratio, efficiency;

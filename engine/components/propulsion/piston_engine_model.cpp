@@ -48,18 +48,25 @@ double mapped_manifold_pressure(double ratio, double rpm, double pressure, doubl
     return std::clamp(pressure * ratio - drop * rpm, idle_map_ratio * pressure, pressure);
 }
 
-EnginePoint evaluate_engine(const PistonEngineModel& m, const EngineInputs& in, TableHint* hints)
+EngineLevers engine_levers(const PistonEngineModel& m, double throttle, double mixture, TableHint* hints)
+{
+    EngineLevers levers;
+    levers.throttle = std::clamp(throttle, 0.0, 1.0);
+    if (m.throttle_map)
+        levers.map_ratio = (*m.throttle_map)(levers.throttle, hints[6]);
+    levers.sea_level_far = m.fuel_air_ratio(std::clamp(mixture, 0.0, 1.0), hints[0]);
+    return levers;
+}
+
+EnginePoint evaluate_engine(const PistonEngineModel& m, const EngineLevers& levers, const EngineInputs& in,
+                            TableHint* hints)
 {
     EnginePoint out;
-    const double throttle = std::clamp(in.throttle, 0.0, 1.0);
-    const double mixture = std::clamp(in.mixture, 0.0, 1.0);
     const double rpm = std::max(in.rpm, 0.0);
-    out.map = m.throttle_map
-                  ? mapped_manifold_pressure((*m.throttle_map)(throttle, hints[6]), rpm, in.pressure, m.idle_map_ratio)
-                  : manifold_pressure(throttle, rpm, in.pressure, m.idle_map_ratio);
+    out.map = m.throttle_map ? mapped_manifold_pressure(levers.map_ratio, rpm, in.pressure, m.idle_map_ratio)
+                             : manifold_pressure(levers.throttle, rpm, in.pressure, m.idle_map_ratio);
     // Eq. 2.215 (erratum): the lever meters a sea-level fuel-air ratio; thinner air enriches it.
-    out.fuel_air_ratio = m.fuel_air_ratio(mixture, hints[0]) * PistonEngineModel::sea_level_density /
-                         std::max(in.density, 1e-6);
+    out.fuel_air_ratio = levers.sea_level_far * PistonEngineModel::sea_level_density / std::max(in.density, 1e-6);
     const bool fires = in.fuel && rpm >= m.min_rpm;
     out.power_factor = fires ? std::max(m.power_factor(out.fuel_air_ratio, hints[1]), 0.0) : 0.0;
     // Eq. 2.216: combustion power, none below b/a ≈ 256 rpm.

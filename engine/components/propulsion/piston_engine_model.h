@@ -51,9 +51,15 @@ struct PistonEngineModel {
     void calibrate_static_scale();
 };
 
+// What the two levers set, which changes only when they move (the engine holds it through a step's
+// RK4 stages when both are constant over the step).
+struct EngineLevers {
+    double throttle = 0.0;      // lever, clamped to 0 (closed) .. 1 (full)
+    double map_ratio = 1.0;     // the throttle map's manifold pressure over ambient (1 without a map)
+    double sea_level_far = 0.0; // the fuel-air ratio the mixture lever meters at sea-level density
+};
+
 struct EngineInputs {
-    double throttle = 0.0; // lever, 0 (closed) .. 1 (full); clamped
-    double mixture = 0.0;  // lever, 0 (cut-off) .. 1 (full rich); clamped
     double rpm = 0.0;      // engine speed [rpm], ≥ 0
     double pressure = 0.0; // ambient static pressure [Pa]
     double density = 0.0;  // ambient density [kg/m³]
@@ -76,8 +82,13 @@ double manifold_pressure(double throttle, double rpm, double pressure, double id
 // The same with a throttle map: clamp(p·ratio(throttle) − (b − a)·RPM, idle·p, p), a and b of eq. 2.214.
 double mapped_manifold_pressure(double ratio, double rpm, double pressure, double idle_map_ratio);
 
-// Eq. 2.214-2.218; hints: two, for the two tables. Fuel flow = SFC · max(P_N, 0) while it fires.
-EnginePoint evaluate_engine(const PistonEngineModel& m, const EngineInputs& in, TableHint* hints);
+// The levers' settings: throttle and mixture clamped to 0 .. 1 and looked up (hints 0 and 6).
+EngineLevers engine_levers(const PistonEngineModel& m, double throttle, double mixture, TableHint* hints);
+
+// Eq. 2.214-2.218 at those settings; hint 1, for the power factor. Fuel flow = SFC · max(P_N, 0) while
+// it fires.
+EnginePoint evaluate_engine(const PistonEngineModel& m, const EngineLevers& levers, const EngineInputs& in,
+                            TableHint* hints);
 
 // Reads the engine's own children of <piston_engine> (not the propeller, signals or inertias).
 PistonEngineModel read_engine_model(const XmlNode& node);

@@ -49,8 +49,16 @@ PropellerPoint evaluate_propeller(const PropellerModel& m, double density, doubl
     n = std::max(n, 0.0);
     const double d = m.diameter;
     out.advance_ratio = v_axial / (std::max(n, PropellerModel::min_rps) * d); // eq. 2.221
-    out.ct = m.thrust_coefficient(out.advance_ratio, m.pitch, hints);
-    out.cp = m.power_coefficient(out.advance_ratio, m.pitch, hints + 2);
+    if (m.shared_advance_axis) {
+        // One search of J for both tables (the same breakpoints): what each table's own gives.
+        const auto& ct = std::get<Table1D>(m.thrust_coefficient.table);
+        const Table1D::Point p = ct.locate(out.advance_ratio, hints[0]);
+        out.ct = m.thrust_coefficient.factor * ct.at(p);
+        out.cp = m.power_coefficient.factor * std::get<Table1D>(m.power_coefficient.table).at(p);
+    } else {
+        out.ct = m.thrust_coefficient(out.advance_ratio, m.pitch, hints);
+        out.cp = m.power_coefficient(out.advance_ratio, m.pitch, hints + 2);
+    }
     const double d2 = d * d, d4 = d2 * d2;
     const double rho_n2 = density * n * n;
     out.thrust = rho_n2 * d4 * out.ct;                                   // eq. 2.219
@@ -92,6 +100,9 @@ PropellerModel read_propeller(const XmlNode& node)
         m.pitch = p->quantity(dim::angle);
     else if (ct_2d || cp_2d)
         node.fail("missing required element <pitch>: a coefficient table has a pitch axis");
+    const auto* ct = std::get_if<Table1D>(&m.thrust_coefficient.table);
+    const auto* cp = std::get_if<Table1D>(&m.power_coefficient.table);
+    m.shared_advance_axis = ct && cp && ct->x() == cp->x();
     return m;
 }
 

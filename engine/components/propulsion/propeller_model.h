@@ -36,6 +36,7 @@ struct PropellerModel {
     double inertia = 0.0;                 // polar moment of inertia [kg·m²]
     double pitch = 0.0;                   // blade angle at 0.75 R [rad], for 2-D tables
     PropellerCoefficient thrust_coefficient, power_coefficient;
+    bool shared_advance_axis = false;     // both tables of J alone, on the same breakpoints
 };
 
 struct PropellerPoint {
