@@ -401,11 +401,8 @@ bool Simulation::step()
     const double t = time(), h = dt_;
     // The stages find the air from the pressure at the step's start, which its evaluation wrote.
     air_anchor_ = env_.atmosphere.anchor(signals_[vehicle_->core.height], signals_[vehicle_->core.pressure]);
-    if (vehicle_->has_discrete)
-        for (const auto& c : vehicle_->components)
-            if (c->discrete_count)
-                c->update_discrete(h, z_.data() + c->discrete_offset, z_next_.data() + c->discrete_offset,
-                                   signals_.data());
+    for (const Component* c : vehicle_->discrete_components)
+        c->update_discrete(h, z_.data() + c->discrete_offset, z_next_.data() + c->discrete_offset, signals_.data());
     // Eq. 2.32-2.36 over the one state vector.
     double* stage = stage_.data();
     const double *x = x_.data(), *k1 = k1_.data(), *k2 = k2_.data(), *k3 = k3_.data(), *k4 = k4_.data();

@@ -28,7 +28,7 @@ public:
     std::uint32_t component_hints = 0;
     std::uint32_t component_held = 0; // BuildContext::add_held
     std::vector<std::string> discrete_names; // discrete states, in order
-    bool has_discrete = false;
+    std::vector<const Component*> discrete_components; // those with discrete states, in order
     bool needs_local_frame = false; // some component reads FlightView::ned2bas
     bool variable_mass = false;     // some component adds mass
     bool derived_in_stage = false;  // some component reads a derived signal: compute it every evaluation
