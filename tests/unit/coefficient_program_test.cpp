@@ -50,6 +50,8 @@ TEST_CASE("compiled coefficients equal the terms summed per coefficient, with sh
     tables.t1.emplace_back(alpha_x, std::vector<double>{-0.8, -0.3, 0.2, 0.7, 1.2, 1.5, 0.9});     // lift
     tables.t1.emplace_back(std::vector<double>{-0.5, 0.0, 0.6}, std::vector<double>{0.4, 0.8, 0.1}); // flaps, own axis
     tables.t1.emplace_back(alpha_x, std::vector<double>{0.1, 0.0, -0.02, -0.05, -0.07, -0.08, -0.3}); // pitch
+    tables.t1.emplace_back(alpha_x, std::vector<double>{0.3, 0.1, 0.0, -0.1, -0.2, -0.25, -0.4});      // x elevator
+    tables.t1.emplace_back(std::vector<double>{-0.5, 0.0, 0.6}, std::vector<double>{-0.2, 0.1, 0.5}); // flaps' axis
     tables.t2.emplace_back(std::vector<double>{-0.3, 0.3}, std::vector<double>{0.0, 0.3},
                            std::vector<double>{0.01, 0.02, 0.03, 0.05});
 
@@ -68,6 +70,17 @@ TEST_CASE("compiled coefficients equal the terms summed per coefficient, with sh
     t2.hint = 2;
     c[0].terms.push_back(t2);
     c[2].terms = {table1(1, 4, CoefficientVariable::Kind::alpha)};
+    // A second multiplier on the shared alpha axis (found by the unmultiplied tables' search), and a
+    // second one on the flaps' own axis (no unmultiplied table there: each multiplier searches).
+    CoefficientTerm lift_times_elevator = table1(4, 6, CoefficientVariable::Kind::alpha);
+    lift_times_elevator.multiplied = true;
+    lift_times_elevator.factor.kind = CoefficientVariable::Kind::signal;
+    lift_times_elevator.factor.signal = 1;
+    c[2].terms.push_back(lift_times_elevator);
+    CoefficientTerm side_times_elevator = table1(5, 7, CoefficientVariable::Kind::alpha);
+    side_times_elevator.multiplied = true;
+    side_times_elevator.factor = lift_times_elevator.factor;
+    c[1].terms = {side_times_elevator};
     CoefficientTerm elevator;
     elevator.kind = CoefficientTerm::Kind::derivative;
     elevator.gain = 3.2;
@@ -94,12 +107,14 @@ TEST_CASE("compiled coefficients equal the terms summed per coefficient, with sh
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> a(-0.7, 0.7), m(0.0, 0.4), r(-0.02, 0.02);
     std::vector<TableHint> hints_program(8, 0), hints_terms(8, 0);
+    REQUIRE(tables.t1[5].x() == tables.t1[2].x()); // the same breakpoints as the flaps' table
     for (int i = 0; i < 5000; ++i) {
         CoefficientInputs in;
         in.alpha = a(rng);
         in.mach = m(rng);
         in.rate_hat[1] = r(rng);
         signals[0] = i % 3 == 0 ? 0.0 : 0.3; // flaps up a third of the time
+        signals[1] = i % 5 == 0 ? 0.0 : 0.35; // the elevator at zero a fifth of it
         in.signals = signals;
         double out[6] = {}, want[6] = {};
         program.add_to(in, tables, hints_program.data(), out);

@@ -48,20 +48,26 @@ bool CoefficientProgram::Terms::empty() const
     for (double c : constant_)
         if (c != 0.0)
             return false;
-    return axes_.empty() && linear_.empty() && general_.empty();
+    return ops_.empty() && linear_.empty() && general_.empty();
 }
 
 CoefficientProgram::Terms::Terms(const Coefficient (&coefficients)[6], const CoefficientTables& tables)
 {
-    // The 1-D tables as found, before they are grouped: axis (variable and breakpoints), then multiplier.
+    // The 1-D tables as found, each on an axis: a variable and breakpoints, whose search the first
+    // table found on them (and its hint) serves.
     struct Found {
-        std::uint32_t axis;
+        std::size_t axis;
         bool multiplied;
         CoefficientVariable factor;
         std::uint32_t table;
         std::uint8_t out;
     };
+    struct Axis {
+        CoefficientVariable var;
+        std::uint32_t table, hint;
+    };
     std::vector<Found> found;
+    std::vector<Axis> axes;
     for (std::uint8_t i = 0; i < 6; ++i) {
         Coefficient general;
         for (const CoefficientTerm& t : coefficients[i].terms) {
@@ -75,12 +81,12 @@ CoefficientProgram::Terms::Terms(const Coefficient (&coefficients)[6], const Coe
                 break;
             case CoefficientTerm::Kind::table1: {
                 const auto& x = tables.t1[t.table].x();
-                std::uint32_t axis = 0;
-                while (axis < axes_.size() &&
-                       !(same_variable(axes_[axis].var, t.vars[0]) && tables.t1[axes_[axis].table].x() == x))
+                std::size_t axis = 0;
+                while (axis < axes.size() &&
+                       !(same_variable(axes[axis].var, t.vars[0]) && tables.t1[axes[axis].table].x() == x))
                     ++axis;
-                if (axis == axes_.size())
-                    axes_.push_back({t.vars[0], t.table, t.hint, x.data(), static_cast<std::uint32_t>(x.size() - 1)});
+                if (axis == axes.size())
+                    axes.push_back({t.vars[0], t.table, t.hint});
                 found.push_back({axis, t.multiplied, t.factor, t.table, i});
                 break;
             }
@@ -91,31 +97,54 @@ CoefficientProgram::Terms::Terms(const Coefficient (&coefficients)[6], const Coe
         if (!general.terms.empty())
             general_.push_back({std::move(general), i});
     }
+
+    // Per axis: its search and its unmultiplied tables, then each multiplier's tables behind a factor
+    // step that skips them (with a search of their own when no unmultiplied table found the point).
     std::vector<bool> placed(found.size(), false);
-    for (std::uint32_t a = 0; a < axes_.size(); ++a) {
-        axes_[a].first_group = static_cast<std::uint32_t>(groups_.size());
+    for (std::size_t a = 0; a < axes.size(); ++a) {
+        const auto& x = tables.t1[axes[a].table].x();
+        Op locate;
+        locate.kind = Op::Kind::locate;
+        locate.hint = axes[a].hint;
+        locate.intervals = static_cast<std::uint32_t>(x.size() - 1);
+        locate.table = axes[a].table;
+        locate.var = axes[a].var;
+        locate.data = x.data();
+        const auto lerp = [&](const Found& t, Op::Kind kind) {
+            Op op;
+            op.kind = kind;
+            op.out = t.out;
+            op.data = tables.t1[t.table].y().data();
+            ops_.push_back(op);
+        };
+        bool located = false;
+        for (std::size_t j = 0; j < found.size(); ++j) {
+            if (found[j].axis != a || found[j].multiplied)
+                continue;
+            if (!located)
+                ops_.push_back(locate);
+            located = true;
+            lerp(found[j], Op::Kind::lerp);
+            placed[j] = true;
+        }
         for (std::size_t j = 0; j < found.size(); ++j) {
             if (placed[j] || found[j].axis != a)
                 continue;
-            // j opens a group: it and every later table of this axis with the same multiplier.
-            Group g{found[j].multiplied, found[j].factor, static_cast<std::uint32_t>(outs_.size()), 0, 0};
-            std::vector<const double*> y;
+            const std::size_t factor_at = ops_.size();
+            Op factor;
+            factor.kind = Op::Kind::factor;
+            factor.var = found[j].factor;
+            ops_.push_back(factor);
+            if (!located)
+                ops_.push_back(locate);
             for (std::size_t k = j; k < found.size(); ++k) {
-                if (placed[k] || found[k].axis != a || found[k].multiplied != g.multiplied ||
-                    (g.multiplied && !same_variable(found[k].factor, g.factor)))
+                if (placed[k] || found[k].axis != a || !same_variable(found[k].factor, found[j].factor))
                     continue;
+                lerp(found[k], Op::Kind::lerp_times_factor);
                 placed[k] = true;
-                outs_.push_back(found[k].out);
-                y.push_back(tables.t1[found[k].table].y().data());
             }
-            g.end = static_cast<std::uint32_t>(outs_.size());
-            g.values = static_cast<std::uint32_t>(values_.size());
-            for (std::uint32_t b = 0; b <= axes_[a].intervals; ++b)
-                for (const double* column : y)
-                    values_.push_back(column[b]);
-            groups_.push_back(g);
+            ops_[factor_at].skip = static_cast<std::uint32_t>(ops_.size() - factor_at - 1);
         }
-        axes_[a].end_group = static_cast<std::uint32_t>(groups_.size());
     }
 }
 

@@ -1,9 +1,8 @@
 // The coefficients of one aerodynamic surface compiled at load for evaluation (section 2.5): constants
 // folded, each kind of term in a flat list of its own (no switch per term), and the 1-D tables grouped
 // by axis and multiplier. A wing's drag, lift and pitching-moment tables are all of α on the same
-// breakpoints: one interval search serves them, and their values, interleaved breakpoint by breakpoint,
-// are read from two adjacent rows. A group whose multiplier is zero (the flap tables, flaps up) adds
-// nothing and costs neither search nor read. It gives what summing each Coefficient's terms gives, but
+// breakpoints: one interval search serves them. A group whose multiplier is zero (the flap tables, flaps
+// up) adds nothing and costs neither search nor read. It gives what summing each Coefficient's terms gives, but
 // for the order of the additions.
 //
 // Terms that are functions of step-constant signals alone (control deflections set by inputs or by
@@ -58,22 +57,20 @@ public:
     }
 
 private:
-    // The breakpoints are read through a pointer into the table's own array, which stays put when
+    // The 1-D tables as a stream of small steps, run in order by one loop: find the point of an axis (one
+    // interval search for all the tables on its breakpoints), interpolate a table there into a
+    // coefficient, or read a multiplier, skipping the tables it multiplies when it is zero. Breakpoints
+    // and values are read through pointers into the tables' own arrays, which stay put when
     // CoefficientTables grows (its vectors move their Table1Ds) and which it never copies.
-    struct Axis {
-        CoefficientVariable var;
-        std::uint32_t table = 0, hint = 0; // the first table on these breakpoints, and its hint
-        const double* x = nullptr;         // its breakpoints
-        std::uint32_t intervals = 0;       // their count less one
-        std::uint32_t first_group = 0, end_group = 0; // its groups in groups_
-    };
-    // The 1-D tables of one axis with one multiplier (or none): their values in values_ from `values`,
-    // breakpoint by breakpoint (n = end - first of them per breakpoint), and the coefficient each adds to
-    // in outs_[first, end).
-    struct Group {
-        bool multiplied = false;
-        CoefficientVariable factor;
-        std::uint32_t first = 0, end = 0, values = 0;
+    struct Op {
+        enum class Kind : std::uint8_t { locate, lerp, lerp_times_factor, factor } kind = Kind::locate;
+        std::uint8_t out = 0;            // lerp: the coefficient it adds to
+        std::uint32_t skip = 0;          // factor: the ops after it to skip when it is zero
+        std::uint32_t hint = 0;          // locate: the axis's hint
+        std::uint32_t intervals = 0;     // locate: breakpoints less one
+        std::uint32_t table = 0;         // locate: a table on these breakpoints, for its own search
+        CoefficientVariable var;         // locate: the axis variable; factor: the multiplier
+        const double* data = nullptr;    // locate: the breakpoints; lerp: the values
     };
     struct Linear { // gain × variable: a derivative, or a damping term when rate_axis >= 0
         double gain = 0.0;
@@ -99,32 +96,32 @@ private:
         {
             for (int i = 0; i < 6; ++i)
                 out[i] += constant_[i];
-            for (const Axis& axis : axes_) {
-                Table1D::Point p{0, 0, 0.0};
-                bool located = false;
-                for (std::uint32_t g = axis.first_group; g < axis.end_group; ++g) {
-                    const Group& group = groups_[g];
-                    // An unmultiplied group's factor is 1, and v·1 is v to the bit.
-                    const double f = group.multiplied ? group.factor.value(in) : 1.0;
+            Table1D::Point p{0, 0, 0.0};
+            double f = 1.0;
+            for (const Op* op = ops_.data(), *end = op + ops_.size(); op < end; ++op) {
+                switch (op->kind) {
+                case Op::Kind::locate: {
+                    const double q = op->var.value(in);
+                    TableHint& hint = hints[op->hint];
+                    const TableHint i = hint;
+                    const double* x = op->data;
+                    // Table1D::locate's fast path on the breakpoints themselves; its own search otherwise.
+                    p = i < op->intervals && q >= x[i] && q < x[i + 1]
+                            ? Table1D::Point{i, i + 1, (q - x[i]) / (x[i + 1] - x[i])}
+                            : tables.t1[op->table].locate_slow(q, hint);
+                    break;
+                }
+                case Op::Kind::lerp: // Table1D::at
+                    out[op->out] += op->data[p.lo] + p.t * (op->data[p.hi] - op->data[p.lo]);
+                    break;
+                case Op::Kind::lerp_times_factor:
+                    out[op->out] += (op->data[p.lo] + p.t * (op->data[p.hi] - op->data[p.lo])) * f;
+                    break;
+                case Op::Kind::factor:
+                    f = op->var.value(in);
                     if (f == 0.0)
-                        continue; // adds ±0, which leaves the sums as they are
-                    if (!located) {
-                        const double q = axis.var.value(in);
-                        TableHint& hint = hints[axis.hint];
-                        const TableHint i = hint;
-                        // Table1D::locate's fast path on the breakpoints themselves; its own search otherwise.
-                        p = i < axis.intervals && q >= axis.x[i] && q < axis.x[i + 1]
-                                ? Table1D::Point{i, i + 1, (q - axis.x[i]) / (axis.x[i + 1] - axis.x[i])}
-                                : tables.t1[axis.table].locate_slow(q, hint);
-                        located = true;
-                    }
-                    const std::uint32_t n = group.end - group.first;
-                    const double* lo = values_.data() + group.values + p.lo * n;
-                    const double* hi = values_.data() + group.values + p.hi * n;
-                    for (std::uint32_t k = 0; k < n; ++k) {
-                        const double v = lo[k] + p.t * (hi[k] - lo[k]); // Table1D::at
-                        out[outs_[group.first + k]] += v * f;
-                    }
+                        op += op->skip; // adds ±0, which leaves the sums as they are
+                    break;
                 }
             }
             for (const Linear& t : linear_) {
@@ -138,10 +135,7 @@ private:
 
     private:
         double constant_[6] = {};
-        std::vector<Axis> axes_;
-        std::vector<Group> groups_;
-        std::vector<std::uint8_t> outs_;
-        std::vector<double> values_;
+        std::vector<Op> ops_;
         std::vector<Linear> linear_;
         std::vector<General> general_;
     };
