@@ -135,17 +135,25 @@ private:
     double max_mach_ = 0.9;
 };
 
+// Eq. 2.53-2.55 along the aerodynamic axes, eq. 2.59 into body axes, and the moment of the force's arm
+// about O (eq. 2.62): all a surface with no moment coefficients (a stabilizer) makes.
+inline ForceMoment arm_loads(const LocalFlow& flow, const Vec3& r_ac_bas, double area, const double coef[6])
+{
+    ForceMoment fm;
+    const double q_s = flow.qbar * area;
+    fm.for_bas = aero_to_body(flow.angles, q_s * Vec3(coef[c_drag], coef[c_side], coef[c_lift]));
+    fm.mom_bas = r_ac_bas.cross(fm.for_bas);
+    return fm;
+}
+
 // Eq. 2.53-2.60 for one surface at r_ac_bas: F_b = T(α, β)·q·S·[C_D, C_Y, C_L] and
 // M_O = q·S·ĉ·[C_l, C_m, C_n] + r_ac × F_b (moments about the body reference point O).
 inline ForceMoment surface_loads(const LocalFlow& flow, const Vec3& r_ac_bas, double area, double length,
                                  const double coef[6])
 {
-    ForceMoment fm;
-    const double q_s = flow.qbar * area;
-    // Eq. 2.53-2.55 along the aerodynamic axes, eq. 2.59 into body axes.
-    fm.for_bas = aero_to_body(flow.angles, q_s * Vec3(coef[c_drag], coef[c_side], coef[c_lift]));
-    // Eq. 2.56-2.58 about body axes at the aerodynamic centre, then the arm of the force (eq. 2.60).
-    fm.mom_bas = q_s * length * Vec3(coef[c_roll], coef[c_pitch], coef[c_yaw]) + r_ac_bas.cross(fm.for_bas);
+    ForceMoment fm = arm_loads(flow, r_ac_bas, area, coef);
+    // Eq. 2.56-2.58 about body axes at the aerodynamic centre, added to the arm of the force (eq. 2.60).
+    fm.mom_bas += flow.qbar * area * length * Vec3(coef[c_roll], coef[c_pitch], coef[c_yaw]);
     return fm;
 }
 

@@ -96,7 +96,7 @@ public:
         if (horizontal_)
             apply_section_flow(flow, coef);
         // With no moment coefficients, eq. 2.60 reduces to eq. 2.62.
-        out = surface_loads(flow, r_ac_, area_, 0.0, coef);
+        out = arm_loads(flow, r_ac_, area_, coef);
         if (!io.outputs_wanted)
             return;
         loads_.write(io.signals, out);
