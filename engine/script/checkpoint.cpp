@@ -13,7 +13,7 @@
 namespace kestrel {
 namespace {
 
-constexpr std::uint64_t format_version = 1;
+constexpr std::uint64_t format_version = 2; // 2: sim.held
 constexpr std::size_t motion_fields = 7;
 
 void fnv(std::uint64_t& h, std::string_view bytes)

@@ -2,7 +2,8 @@
 // of the same vehicle and environment it continues bit for bit as the one it was taken from would
 // have: continuous and discrete states, the last derivative, every signal (inputs included, so the
 // random seed too), table hints (they only speed lookups up, but a restored simulation then does the
-// very same work), the mass model and the ground plane. Simulation::snapshot and ::restore live in
+// very same work), the values components hold through a step's stages, the mass model and the ground
+// plane. Simulation::snapshot and ::restore live in
 // snapshot.cpp.
 #pragma once
 
@@ -24,6 +25,7 @@ struct SimulationSnapshot {
     std::uint64_t steps = 0;
     std::vector<double> x, z, k1, signals;
     std::vector<TableHint> hints;
+    std::vector<double> held; // the components' held values (ComponentIo::held), which k1 was found with
     bool k1_valid = false;
     std::vector<double> mass; // MassModel: mass, S, CM, I_O, M⁻¹ (52 values)
     Vec3 ground_anchor_ecef = Vec3::Zero(), ground_up_ecef = Vec3::Zero();

@@ -43,7 +43,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const auto path = dir / "input.kcp";
         {
             std::ofstream out(path, std::ios::binary | std::ios::trunc);
-            out << "kestrel-checkpoint 1 1\nscript " << script.size() << "\n" << script << "\ntime 1 0p+0\nfingerprint 1 "
+            out << "kestrel-checkpoint 1 2\nscript " << script.size() << "\n" << script << "\ntime 1 0p+0\nfingerprint 1 "
                 << kestrel::scenario_fingerprint(scenario) << "\n";
             out.write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
         }

@@ -331,6 +331,38 @@ TEST_CASE("a held elevator term follows an input set between steps", "[aero]")
     CHECK(std::abs(c.state()[rigid::omg + 1] - a.state()[rigid::omg + 1]) > 1e-3);
 }
 
+TEST_CASE("a restored snapshot carries the held terms: the flight goes on as the one it was taken from", "[aero]")
+{
+    // No <limits>: a restore with a valid derivative evaluates nothing, so the held sums must come with
+    // the snapshot, not from whatever the restoring simulation flew before.
+    const auto vehicle = load_text(simple_aircraft(
+        "<stabilizer name=\"tail\" type=\"horizontal\"><area unit=\"m2\">2</area>"
+        "<aero_center unit=\"m\">-4 0 0</aero_center><lift><derivative of=\"alpha\">4</derivative>"
+        "<derivative of=\"controls/elevator\">3</derivative></lift></stabilizer>",
+        "<signal name=\"controls/elevator\" unit=\"rad\"/>"));
+    REQUIRE(vehicle->limits.empty());
+    const SignalId elevator = *vehicle->signals.find("controls/elevator");
+    InitialConditions ic;
+    ic.position.h = 1000.0;
+    ic.vel_ned = air_velocity(speed, 2 * deg);
+    Simulation a(vehicle, Environment{}, 0.01), b(vehicle, Environment{}, 0.01);
+    a.reset(ic);
+    a.set_input(elevator, 0.05);
+    for (int i = 0; i < 50; ++i)
+        REQUIRE(a.step());
+    const SimulationSnapshot snap = a.snapshot();
+    for (int i = 0; i < 50; ++i)
+        REQUIRE(a.step());
+    b.reset(ic);
+    b.set_input(elevator, -0.2);
+    for (int i = 0; i < 30; ++i)
+        REQUIRE(b.step());
+    b.restore(snap);
+    for (int i = 0; i < 50; ++i)
+        REQUIRE(b.step());
+    CHECK(b.state() == a.state());
+}
+
 TEST_CASE("over the full range of alpha and beta the loads are finite and drag takes energy from the flow", "[aero]")
 {
     Probe p(load_vehicle(c172_aero_file(), aero_registry()));
