@@ -48,7 +48,7 @@ bool CoefficientProgram::Terms::empty() const
     for (double c : constant_)
         if (c != 0.0)
             return false;
-    return ops_.empty() && linear_.empty() && general_.empty();
+    return groups_.empty() && linear_.empty() && general_.empty();
 }
 
 CoefficientProgram::Terms::Terms(const Coefficient (&coefficients)[6], const CoefficientTables& tables)
@@ -98,52 +98,37 @@ CoefficientProgram::Terms::Terms(const Coefficient (&coefficients)[6], const Coe
             general_.push_back({std::move(general), i});
     }
 
-    // Per axis: its search and its unmultiplied tables, then each multiplier's tables behind a factor
-    // step that skips them (with a search of their own when no unmultiplied table found the point).
+    // Per axis: its unmultiplied tables, then those of each multiplier, each multiplier's group with a
+    // search of its own when no unmultiplied group found the point first.
     std::vector<bool> placed(found.size(), false);
     for (std::size_t a = 0; a < axes.size(); ++a) {
         const auto& x = tables.t1[axes[a].table].x();
-        Op locate;
-        locate.kind = Op::Kind::locate;
-        locate.hint = axes[a].hint;
-        locate.intervals = static_cast<std::uint32_t>(x.size() - 1);
-        locate.table = axes[a].table;
-        locate.var = axes[a].var;
-        locate.data = x.data();
-        const auto lerp = [&](const Found& t, Op::Kind kind) {
-            Op op;
-            op.kind = kind;
-            op.out = t.out;
-            op.data = tables.t1[t.table].y().data();
-            ops_.push_back(op);
-        };
         bool located = false;
-        for (std::size_t j = 0; j < found.size(); ++j) {
-            if (found[j].axis != a || found[j].multiplied)
-                continue;
-            if (!located)
-                ops_.push_back(locate);
-            located = true;
-            lerp(found[j], Op::Kind::lerp);
-            placed[j] = true;
-        }
-        for (std::size_t j = 0; j < found.size(); ++j) {
-            if (placed[j] || found[j].axis != a)
-                continue;
-            const std::size_t factor_at = ops_.size();
-            Op factor;
-            factor.kind = Op::Kind::factor;
-            factor.var = found[j].factor;
-            ops_.push_back(factor);
-            if (!located)
-                ops_.push_back(locate);
-            for (std::size_t k = j; k < found.size(); ++k) {
-                if (placed[k] || found[k].axis != a || !same_variable(found[k].factor, found[j].factor))
+        for (bool multiplied : {false, true}) {
+            for (std::size_t j = 0; j < found.size(); ++j) {
+                if (placed[j] || found[j].axis != a || found[j].multiplied != multiplied)
                     continue;
-                lerp(found[k], Op::Kind::lerp_times_factor);
-                placed[k] = true;
+                Group g;
+                g.multiplied = multiplied;
+                g.locate = !located;
+                g.factor = found[j].factor;
+                g.var = axes[a].var;
+                g.hint = axes[a].hint;
+                g.intervals = static_cast<std::uint32_t>(x.size() - 1);
+                g.table = axes[a].table;
+                g.x = x.data();
+                g.first = static_cast<std::uint32_t>(lerps_.size());
+                for (std::size_t k = j; k < found.size(); ++k) {
+                    if (placed[k] || found[k].axis != a || found[k].multiplied != multiplied ||
+                        (multiplied && !same_variable(found[k].factor, found[j].factor)))
+                        continue;
+                    lerps_.push_back({tables.t1[found[k].table].y().data(), found[k].out});
+                    placed[k] = true;
+                }
+                g.end = static_cast<std::uint32_t>(lerps_.size());
+                groups_.push_back(g);
+                located = located || !multiplied;
             }
-            ops_[factor_at].skip = static_cast<std::uint32_t>(ops_.size() - factor_at - 1);
         }
     }
 }

@@ -57,20 +57,23 @@ public:
     }
 
 private:
-    // The 1-D tables as a stream of small steps, run in order by one loop: find the point of an axis (one
-    // interval search for all the tables on its breakpoints), interpolate a table there into a
-    // coefficient, or read a multiplier, skipping the tables it multiplies when it is zero. Breakpoints
-    // and values are read through pointers into the tables' own arrays, which stay put when
-    // CoefficientTables grows (its vectors move their Table1Ds) and which it never copies.
-    struct Op {
-        enum class Kind : std::uint8_t { locate, lerp, lerp_times_factor, factor } kind = Kind::locate;
-        std::uint8_t out = 0;            // lerp: the coefficient it adds to
-        std::uint32_t skip = 0;          // factor: the ops after it to skip when it is zero
-        std::uint32_t hint = 0;          // locate: the axis's hint
-        std::uint32_t intervals = 0;     // locate: breakpoints less one
-        std::uint32_t table = 0;         // locate: a table on these breakpoints, for its own search
-        CoefficientVariable var;         // locate: the axis variable; factor: the multiplier
-        const double* data = nullptr;    // locate: the breakpoints; lerp: the values
+    // The 1-D tables in groups: those of one axis (a variable and breakpoints) with one multiplier or
+    // none, each group a search of the axis (unless an unmultiplied group of the axis, run first, found the
+    // point already) and the interpolation of its tables there. A group whose multiplier is zero is
+    // skipped whole. Breakpoints and values are read through pointers into the tables' own arrays, which
+    // stay put when CoefficientTables grows (its vectors move their Table1Ds) and which it never copies.
+    struct Group {
+        bool multiplied = false, locate = true;
+        CoefficientVariable factor, var; // the multiplier; the axis variable
+        std::uint32_t hint = 0;          // the axis's hint
+        std::uint32_t intervals = 0;     // its breakpoints less one
+        std::uint32_t table = 0;         // a table on these breakpoints, for its own search
+        const double* x = nullptr;       // the breakpoints
+        std::uint32_t first = 0, end = 0; // its tables in lerps_
+    };
+    struct Lerp {
+        const double* y = nullptr; // the table's values
+        std::uint8_t out = 0;      // the coefficient it adds to
     };
     struct Linear { // gain × variable: a derivative, or a damping term when rate_axis >= 0
         double gain = 0.0;
@@ -97,32 +100,23 @@ private:
             for (int i = 0; i < 6; ++i)
                 out[i] += constant_[i];
             Table1D::Point p{0, 0, 0.0};
-            double f = 1.0;
-            for (const Op* op = ops_.data(), *end = op + ops_.size(); op < end; ++op) {
-                switch (op->kind) {
-                case Op::Kind::locate: {
-                    const double q = op->var.value(in);
-                    TableHint& hint = hints[op->hint];
+            for (const Group& g : groups_) {
+                // An unmultiplied group's factor is 1, and v·1 is v to the bit.
+                const double f = g.multiplied ? g.factor.value(in) : 1.0;
+                if (f == 0.0)
+                    continue; // adds ±0, which leaves the sums as they are
+                if (g.locate) {
+                    const double q = g.var.value(in);
+                    TableHint& hint = hints[g.hint];
                     const TableHint i = hint;
-                    const double* x = op->data;
+                    const double* x = g.x;
                     // Table1D::locate's fast path on the breakpoints themselves; its own search otherwise.
-                    p = i < op->intervals && q >= x[i] && q < x[i + 1]
+                    p = i < g.intervals && q >= x[i] && q < x[i + 1]
                             ? Table1D::Point{i, i + 1, (q - x[i]) / (x[i + 1] - x[i])}
-                            : tables.t1[op->table].locate_slow(q, hint);
-                    break;
+                            : tables.t1[g.table].locate_slow(q, hint);
                 }
-                case Op::Kind::lerp: // Table1D::at
-                    out[op->out] += op->data[p.lo] + p.t * (op->data[p.hi] - op->data[p.lo]);
-                    break;
-                case Op::Kind::lerp_times_factor:
-                    out[op->out] += (op->data[p.lo] + p.t * (op->data[p.hi] - op->data[p.lo])) * f;
-                    break;
-                case Op::Kind::factor:
-                    f = op->var.value(in);
-                    if (f == 0.0)
-                        op += op->skip; // adds ±0, which leaves the sums as they are
-                    break;
-                }
+                for (const Lerp* l = lerps_.data() + g.first, *end = lerps_.data() + g.end; l < end; ++l)
+                    out[l->out] += (l->y[p.lo] + p.t * (l->y[p.hi] - l->y[p.lo])) * f; // Table1D::at
             }
             for (const Linear& t : linear_) {
                 const double f = t.multiplied ? t.factor.value(in) : 1.0;
@@ -135,7 +129,8 @@ private:
 
     private:
         double constant_[6] = {};
-        std::vector<Op> ops_;
+        std::vector<Group> groups_;
+        std::vector<Lerp> lerps_;
         std::vector<Linear> linear_;
         std::vector<General> general_;
     };
