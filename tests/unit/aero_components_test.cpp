@@ -293,26 +293,47 @@ TEST_CASE("a fuselage that makes drag alone pushes against its local air velocit
     CHECK((Vec3(xa[rigid::omg], xa[rigid::omg + 1], xa[rigid::omg + 2]) - ic.rates_bas).norm() > 0.1);
 }
 
+namespace {
+
+// A horizontal tail whose lift has a term of alpha and one of the elevator, an input (held through a
+// step's stages), flown level at 50 m/s and 2 degrees.
+std::shared_ptr<const Vehicle> elevator_tail()
+{
+    return load_text(simple_aircraft(
+        "<stabilizer name=\"tail\" type=\"horizontal\"><area unit=\"m2\">2</area>"
+        "<aero_center unit=\"m\">-4 0 0</aero_center><lift><derivative of=\"alpha\">4</derivative>"
+        "<derivative of=\"controls/elevator\">3</derivative></lift></stabilizer>",
+        "<signal name=\"controls/elevator\" unit=\"rad\"/>"));
+}
+InitialConditions tail_flight()
+{
+    InitialConditions ic;
+    ic.position.h = 1000.0;
+    ic.vel_ned = air_velocity(speed, 2 * deg);
+    return ic;
+}
+// From `ic`, `steps` steps at that elevator setting.
+void fly(Simulation& sim, const InitialConditions& ic, SignalId elevator, double setting, int steps)
+{
+    sim.reset(ic);
+    sim.set_input(elevator, setting);
+    for (int i = 0; i < steps; ++i)
+        REQUIRE(sim.step());
+}
+
+} // namespace
+
 TEST_CASE("a held elevator term follows an input set between steps", "[aero]")
 {
     // The elevator's terms are held through a step's stages (an input is constant over a step). An
     // input set between steps must be in the next step's stages: a flight that sets it mid-way ends
     // where one started afresh from that state with the new setting ends, to the bit.
-    const auto vehicle = load_text(simple_aircraft(
-        "<stabilizer name=\"tail\" type=\"horizontal\"><area unit=\"m2\">2</area>"
-        "<aero_center unit=\"m\">-4 0 0</aero_center><lift><derivative of=\"alpha\">4</derivative>"
-        "<derivative of=\"controls/elevator\">3</derivative></lift></stabilizer>",
-        "<signal name=\"controls/elevator\" unit=\"rad\"/>"));
+    const auto vehicle = elevator_tail();
     REQUIRE(vehicle->components[0]->held_count == 6);
     const SignalId elevator = *vehicle->signals.find("controls/elevator");
-    InitialConditions ic;
-    ic.position.h = 1000.0;
-    ic.vel_ned = air_velocity(speed, 2 * deg);
+    const InitialConditions ic = tail_flight();
     Simulation a(vehicle, Environment{}, 0.01), b(vehicle, Environment{}, 0.01);
-    a.reset(ic);
-    a.set_input(elevator, 0.05);
-    for (int i = 0; i < 50; ++i)
-        REQUIRE(a.step());
+    fly(a, ic, elevator, 0.05, 50);
     b.reset(ic);
     b.set_state(a.state());
     a.set_input(elevator, -0.1);
@@ -324,10 +345,7 @@ TEST_CASE("a held elevator term follows an input set between steps", "[aero]")
     CHECK(a.state() == b.state());
     // And the setting made a difference the comparison would see.
     Simulation c(vehicle, Environment{}, 0.01);
-    c.reset(ic);
-    c.set_input(elevator, 0.05);
-    for (int i = 0; i < 100; ++i)
-        REQUIRE(c.step());
+    fly(c, ic, elevator, 0.05, 100);
     CHECK(std::abs(c.state()[rigid::omg + 1] - a.state()[rigid::omg + 1]) > 1e-3);
 }
 
@@ -335,28 +353,16 @@ TEST_CASE("a restored snapshot carries the held terms: the flight goes on as the
 {
     // No <limits>: a restore with a valid derivative evaluates nothing, so the held sums must come with
     // the snapshot, not from whatever the restoring simulation flew before.
-    const auto vehicle = load_text(simple_aircraft(
-        "<stabilizer name=\"tail\" type=\"horizontal\"><area unit=\"m2\">2</area>"
-        "<aero_center unit=\"m\">-4 0 0</aero_center><lift><derivative of=\"alpha\">4</derivative>"
-        "<derivative of=\"controls/elevator\">3</derivative></lift></stabilizer>",
-        "<signal name=\"controls/elevator\" unit=\"rad\"/>"));
+    const auto vehicle = elevator_tail();
     REQUIRE(vehicle->limits.empty());
     const SignalId elevator = *vehicle->signals.find("controls/elevator");
-    InitialConditions ic;
-    ic.position.h = 1000.0;
-    ic.vel_ned = air_velocity(speed, 2 * deg);
+    const InitialConditions ic = tail_flight();
     Simulation a(vehicle, Environment{}, 0.01), b(vehicle, Environment{}, 0.01);
-    a.reset(ic);
-    a.set_input(elevator, 0.05);
-    for (int i = 0; i < 50; ++i)
-        REQUIRE(a.step());
+    fly(a, ic, elevator, 0.05, 50);
     const SimulationSnapshot snap = a.snapshot();
     for (int i = 0; i < 50; ++i)
         REQUIRE(a.step());
-    b.reset(ic);
-    b.set_input(elevator, -0.2);
-    for (int i = 0; i < 30; ++i)
-        REQUIRE(b.step());
+    fly(b, ic, elevator, -0.2, 30); // other held sums than a's
     b.restore(snap);
     for (int i = 0; i < 50; ++i)
         REQUIRE(b.step());
