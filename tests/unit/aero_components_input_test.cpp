@@ -2,6 +2,7 @@
 // terms, and every bad input as a LoadError at the offending element's line, naming it.
 #include "aero_probe.h"
 
+#include "components/aero/aero_surface.h"
 #include "xml/error.h"
 
 using namespace kestrel;
@@ -148,4 +149,42 @@ TEST_CASE("bad tail-off, fuselage and stabilizer inputs are located errors namin
         check_bad(replace(good_wing, "</tail_off>", "<compressibility max_mach=\"1.2\"/></tail_off>"), "<compressibility",
                   "<compressibility>", "max_mach must lie between 0 and 1");
     }
+}
+
+TEST_CASE("a coefficient set holds nothing unless its component asks, and reserves what it holds",
+          "[aero][xml]")
+{
+    // A component of another kind that reads a coefficient set and never asks for held terms: its
+    // program must not touch ComponentIo::held, which it reserved none of.
+    struct Reader final : Component {
+        CoefficientTables tables;
+        CoefficientSet set;
+        Reader(const XmlNode& node, BuildContext& ctx) : Component("coefficient_reader", "reader", ForceGroup::none)
+        {
+            std::uint32_t hint = 0;
+            set = read_coefficient_set(node, ctx, tables, hint);
+            if (node.attribute("hold"))
+                set.hold_constant_terms(ctx, tables);
+        }
+        void evaluate(const FlightView&, const ComponentIo&, ForceMoment&) const override {}
+    };
+    Registry r = aero_registry();
+    r.add("coefficient_reader", [](const XmlNode& node, BuildContext& ctx) -> std::unique_ptr<Component> {
+        return std::make_unique<Reader>(node, ctx);
+    }, "test");
+    AeroTempDir dir;
+    const auto load = [&](const std::string& attrs) {
+        const auto file = dir.path / "a.xml";
+        std::ofstream(file, std::ios::binary) << simple_aircraft(
+            "<coefficient_reader" + attrs + "><lift><derivative of=\"controls/aileron\">2</derivative></lift>"
+            "</coefficient_reader>", inputs);
+        return load_vehicle(file, r);
+    };
+    const auto plain = load("");
+    CHECK(static_cast<const Reader&>(*plain->components[0]).set.program.held_count() == 0);
+    CHECK(plain->component_held == 0);
+    const auto holding = load(" hold=\"1\"");
+    CHECK(static_cast<const Reader&>(*holding->components[0]).set.program.held_count() == 6);
+    CHECK(holding->components[0]->held_count == 6);
+    CHECK(holding->component_held == 6);
 }

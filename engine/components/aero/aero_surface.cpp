@@ -29,8 +29,14 @@ CoefficientSet read_coefficient_set(const XmlNode& node, BuildContext& ctx, Coef
             element->fail(std::string("<") + coefficient_element[i] + "> is not allowed here: " + why_not);
         set.c[i] = read_coefficient(*element, ctx, tables, next_hint);
     }
-    set.program = CoefficientProgram(set.c, tables, step_constant_in(ctx));
+    set.program = CoefficientProgram(set.c, tables);
     return set;
+}
+
+void CoefficientSet::hold_constant_terms(BuildContext& ctx, const CoefficientTables& tables)
+{
+    program = CoefficientProgram(c, tables, step_constant_in(ctx));
+    ctx.add_held(program.held_count());
 }
 
 void GroundEffect::read(const XmlNode& parent, BuildContext& ctx, std::uint32_t& next_hint)

@@ -40,9 +40,11 @@ struct CoefficientSet {
     }
     // True if any coefficient has a <damping rate="…"> term on that rate axis (0 p, 1 q, 2 r).
     bool damps(int rate_axis) const;
-    // The terms of all six, compiled (set by read_coefficient_set); the component that evaluates it
-    // reserves its held values (BuildContext::add_held of program.held_count()).
+    // The terms of all six, compiled (set by read_coefficient_set), none held until hold_constant_terms.
     CoefficientProgram program;
+    // Compiles them again with the terms of step-constant signals held, and reserves the held values in
+    // ctx: they are the component's first, so it reserves no other.
+    void hold_constant_terms(BuildContext& ctx, const CoefficientTables& tables);
     // Adds each present coefficient to out[i] (CoefficientProgram::add_to).
     void add_to(const CoefficientInputs& in, const CoefficientTables& tables, TableHint* hints, double* held,
                 bool reuse, double out[6]) const
@@ -52,8 +54,7 @@ struct CoefficientSet {
 };
 
 // Reads those of <drag> <side> <lift> <roll> <pitch> <yaw> under `node` whose bit (1 << index) is in
-// `allowed`; a present one that is not allowed fails at itself with `why_not`. Terms of signals that
-// ctx finds step-constant are held (CoefficientProgram).
+// `allowed`; a present one that is not allowed fails at itself with `why_not`.
 CoefficientSet read_coefficient_set(const XmlNode& node, BuildContext& ctx, CoefficientTables& tables,
                                     std::uint32_t& next_hint, unsigned allowed = 0x3f, const char* why_not = "");
 

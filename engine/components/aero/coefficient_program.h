@@ -1,9 +1,9 @@
 // The coefficients of one aerodynamic surface compiled at load for evaluation (section 2.5): constants
 // folded, each kind of term in a flat list of its own (no switch per term), and the 1-D tables grouped
 // by axis and multiplier. A wing's drag, lift and pitching-moment tables are all of α on the same
-// breakpoints: one interval search serves them. A group whose multiplier is zero (the flap tables, flaps
-// up) adds nothing and costs neither search nor read. It gives what summing each Coefficient's terms gives, but
-// for the order of the additions.
+// breakpoints: one interval search serves them. A group whose multiplier is zero (the flap tables,
+// flaps up) adds nothing and costs neither search nor read. It gives what summing each Coefficient's
+// terms gives, but for the order of the additions.
 //
 // Terms that are functions of step-constant signals alone (control deflections set by inputs or by
 // sampled control laws: BuildContext::step_constant) are held: summed at a step's first evaluation and

@@ -33,7 +33,7 @@ public:
             node.fail("a moment coefficient (<roll>, <pitch> or <yaw>) needs a positive <length>, the reference "
                       "length of all three moments");
         require_damping_lengths(node, coefficients_, length_, length_, "length", "length");
-        ctx.add_held(coefficients_.program.held_count());
+        coefficients_.hold_constant_terms(ctx, tables_);
         ground_.read(node, ctx, hint);
         compressibility_.read(node);
 

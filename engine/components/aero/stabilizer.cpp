@@ -49,7 +49,7 @@ public:
             if (coefficients_.damps(axis))
                 node.fail("a stabilizer takes no <damping> terms: its damping comes from its local velocity "
                           "V + Ω × r (eq. 2.50)");
-        ctx.add_held(coefficients_.program.held_count()); // the elevator's or rudder's terms
+        coefficients_.hold_constant_terms(ctx, tables_); // the elevator's or rudder's terms
         ground_.read(node, ctx, hint);
         compressibility_.read(node);
 
