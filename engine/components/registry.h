@@ -44,8 +44,8 @@ public:
     const std::vector<std::string>& discrete_names() const { return discrete_names_; }
 
     // Values a component computes at each step's first evaluation (and any full one) and reuses in RK4
-    // stages 2-4, where what they depend on has not changed: the terms of its coefficients that are
-    // functions of step-constant signals alone (ComponentIo::held).
+    // stages 2-4, where what they depend on has not changed (ComponentIo::held): the coefficient terms
+    // of step-constant signals alone (CoefficientSet::hold_constant_terms), an engine's lever settings.
     std::uint32_t add_held(std::uint32_t count);
     std::uint32_t held_count() const { return held_; }
     // True if `id` keeps its value through the RK4 stages of every step: an input, or an output of a

@@ -3,8 +3,7 @@
 // have: continuous and discrete states, the last derivative, every signal (inputs included, so the
 // random seed too), table hints (they only speed lookups up, but a restored simulation then does the
 // very same work), the values components hold through a step's stages, the mass model and the ground
-// plane. Simulation::snapshot and ::restore live in
-// snapshot.cpp.
+// plane. Simulation::snapshot and ::restore live in snapshot.cpp.
 #pragma once
 
 #include "math/rotation.h"
