@@ -145,11 +145,11 @@ std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, c
     mark_stage_reads(*vehicle, ctx.reads(), component_reads);
     vehicle->every_signal.assign(vehicle->signals.size(), 1);
     vehicle->discrete_names = ctx.discrete_names();
-    for (const auto& c : vehicle->components)
+    for (const auto& c : vehicle->components) {
         if (c->discrete_count > 0)
             vehicle->discrete_components.push_back(c.get());
-    for (const auto& c : vehicle->components)
         vehicle->variable_mass = vehicle->variable_mass || c->has_mass();
+    }
     doc.check_all_used();
     return vehicle;
 }
