@@ -16,7 +16,7 @@ option(KESTREL_FUZZ "Build the libFuzzer target of the loaders (needs clang)" OF
 option(KESTREL_TSAN "Build with ThreadSanitizer" OFF)
 # The CPU level the compiler targets. "auto" (the default) takes x86-64-v3 (AVX2, FMA, BMI2) when the
 # machine that builds has it, and the compiler's portable baseline otherwise; a binary for other
-# machines wants -DKESTREL_MARCH= (baseline) or a level of its own (README, Performance). Two levels
+# machines wants -DKESTREL_MARCH= (baseline) or a level of its own (tools/bench/README.md). Two levels
 # give results that differ at round-off (fused multiply-adds, the widths of Eigen's packets).
 set(KESTREL_MARCH "auto" CACHE STRING "Target CPU for -march: auto, empty (the compiler's portable default) or a CPU level")
 # ThreadSanitizer's runtime cannot share a process with AddressSanitizer's.

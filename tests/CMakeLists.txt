@@ -2,8 +2,12 @@ find_package(Catch2 2 REQUIRED)
 find_package(Threads REQUIRED)
 include(Catch)
 
-file(GLOB KESTREL_UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
-add_executable(kestrel_tests ${KESTREL_UNIT_SOURCES})
+# support/: the one test kit (temporary folders, aircraft from text, load errors) the unit tests share.
+# The compare command's argument parsing lives with the command line; its tests call it directly.
+file(GLOB KESTREL_UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_executable(kestrel_tests ${KESTREL_UNIT_SOURCES} ${CMAKE_SOURCE_DIR}/tools/cli/compare_args.cpp)
+target_include_directories(kestrel_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(kestrel_tests PRIVATE kestrel_engine Catch2::Catch2 Threads::Threads)
 target_compile_definitions(kestrel_tests PRIVATE
   KESTREL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
@@ -54,7 +58,7 @@ endforeach()
 add_test(NAME "every benchmark runs"
          COMMAND $<TARGET_FILE:kestrel_bench> --benchmark_min_time=0.01)
 
-# The instruction counter behind the README's budgets, on a few steps (valgrind cannot run a sanitized
+# The instruction counter behind the budgets of tools/bench/README.md, on a few steps (valgrind cannot run a sanitized
 # binary; without valgrind the test reports itself skipped).
 if(NOT KESTREL_SANITIZE)
   set(name "tools/bench/count_instructions prints each case's instructions per step and its budget")
@@ -77,3 +81,13 @@ add_test(NAME "the README shows the embedding example exactly as compiled"
 # Save and resume through the command line: the resumed output is the uninterrupted one, byte for byte.
 add_test(NAME "kestrel run --save-at then --resume writes the uninterrupted C172 takeoff output byte for byte"
          COMMAND bash -c "d=$(mktemp -d) && \"$<TARGET_FILE:kestrel>\" run \"${CMAKE_SOURCE_DIR}/scripts/c172/takeoff.xml\" --out \"$d/a\" --save-at 17.5 \"$d/save.kcp\" && \"$<TARGET_FILE:kestrel>\" run --resume \"$d/save.kcp\" --out \"$d/b\" && cmp \"$d/a/c172_takeoff.csv\" \"$d/b/c172_takeoff.csv\"; rc=$?; rm -rf \"$d\"; exit $rc")
+
+# engine/README.md's walkthrough, "Adding a component", shows the drag chute's code as it builds.
+foreach(shown engine/components/aero/drag_chute.cpp tests/unit/drag_chute_test.cpp)
+  add_test(NAME "engine/README.md shows ${shown} exactly as compiled"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/page_shows.sh ${CMAKE_SOURCE_DIR}/engine/README.md ${shown}
+                   ${CMAKE_SOURCE_DIR}/${shown})
+endforeach()
+add_test(NAME "engine/README.md shows the drag chute's registration line as builtin.cpp has it"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/page_shows.sh --line ${CMAKE_SOURCE_DIR}/engine/README.md
+                 "engine/components/builtin.cpp line" ${CMAKE_SOURCE_DIR}/engine/components/builtin.cpp)

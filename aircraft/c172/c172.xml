@@ -2,7 +2,7 @@
 <!-- Cessna 172S for Kestrel.
      Source: the MScSim C172 data in ../shared/reference/aircraft/c172-data.md (aerodynamic tables, geometry,
      mass, landing gear, engine and propeller), calibrated against the C172S handbook figures of
-     c172s-poh.md. Every value changed from the source data is listed in README.md ("The Cessna 172S").
+     c172s-poh.md. Every value changed from the source data is listed in README.md beside this file.
      Body axes: x forward, y right, z down; the reference point O is MScSim's: on the wing's
      aerodynamic-centre line. Pilot inputs are normalised; control channels turn them into surface
      deflections in degrees, which the aerodynamic components read as surfaces/*. -->
@@ -159,12 +159,15 @@
   <point_mass name="copilot" mass="payload/copilot"><location unit="m">0.1 0.3 0</location></point_mass>
   <point_mass name="passengers" mass="payload/passengers"><location unit="m">-0.8 0 0</location></point_mass>
   <point_mass name="baggage" mass="payload/baggage"><location unit="m">-1.7 0 0.1</location></point_mass>
-  <piston_engine name="engine" throttle="fcs/throttle-lever" mixture="controls/mixture">
+  <!-- The crankshaft turns the propeller directly: one shaft, engine and propeller on it. -->
+  <shaft name="crankshaft" rotation="clockwise">
+    <initial_rpm unit="rpm">1000</initial_rpm>
+  </shaft>
+  <piston_engine name="engine" shaft="crankshaft" throttle="fcs/throttle-lever" mixture="controls/mixture">
     <max_power unit="kW">134.2</max_power>
     <max_rpm unit="rpm">2700</max_rpm>
     <sfc unit="g/W*h">0.2534</sfc>
     <inertia unit="kg*m2">2.0</inertia>
-    <initial_rpm unit="rpm">1000</initial_rpm>
     <!-- Calibrated (README): no extra friction term; power scales with charge density; the throttle
          plate sets the manifold pressure in proportion (idle about 9 inHg at sea level). -->
     <throttle_map><breakpoints of="throttle">0 1</breakpoints><values>0.3 1</values></throttle_map>
@@ -175,20 +178,20 @@
       <breakpoints of="fuel_air_ratio">0.05 0.06 0.07 0.08 0.09 0.10 0.11 0.12 0.13</breakpoints>
       <values>0 0.87 0.97 1.00 0.98 0.96 0.87 0.50 0</values>
     </power_factor>
-    <propeller rotation="clockwise">
-      <diameter unit="m">1.93</diameter>
-      <position unit="m">2.06 0 0</position>
-      <inertia unit="kg*m2">0.8</inertia>
-      <thrust_coefficient>
-        <breakpoints of="advance_ratio">0 0.1 0.2 0.3 0.4 0.5 0.6 0.7 0.8 0.9 1 1.1 1.2 1.3 1.4 1.5 1.6 1.7 1.8 1.9 2 2.5 3 3.5 4 4.5 5</breakpoints>
-        <values>0.104 0.104 0.103 0.101 0.093 0.081 0.069 0.055 0.039 0.023 0.007 -0.008 -0.024 -0.04 -0.055 -0.07 -0.084 -0.098 -0.112 -0.126 -0.139 -0.21 -0.284 -0.366 -0.454 -0.564 -0.673</values>
-      </thrust_coefficient>
-      <power_coefficient>
-        <breakpoints of="advance_ratio">0 0.1 0.2 0.3 0.4 0.5 0.6 0.7 0.8 0.9 1 1.1 1.2 1.3 1.4 1.5 1.6 1.7 1.8 1.9 2 2.5 3 3.5 4 4.5 5</breakpoints>
-        <values>0.066 0.065 0.064 0.062 0.06 0.058 0.054 0.047 0.037 0.025 0.011 -0.005 -0.02 -0.033 -0.044 -0.054 -0.064 -0.074 -0.084 -0.095 -0.106 -0.165 -0.232 -0.307 -0.387 -0.481 -0.575</values>
-      </power_coefficient>
-    </propeller>
   </piston_engine>
+  <propeller name="propeller" shaft="crankshaft" rotation="clockwise">
+    <diameter unit="m">1.93</diameter>
+    <position unit="m">2.06 0 0</position>
+    <inertia unit="kg*m2">0.8</inertia>
+    <thrust_coefficient>
+      <breakpoints of="advance_ratio">0 0.1 0.2 0.3 0.4 0.5 0.6 0.7 0.8 0.9 1 1.1 1.2 1.3 1.4 1.5 1.6 1.7 1.8 1.9 2 2.5 3 3.5 4 4.5 5</breakpoints>
+      <values>0.104 0.104 0.103 0.101 0.093 0.081 0.069 0.055 0.039 0.023 0.007 -0.008 -0.024 -0.04 -0.055 -0.07 -0.084 -0.098 -0.112 -0.126 -0.139 -0.21 -0.284 -0.366 -0.454 -0.564 -0.673</values>
+    </thrust_coefficient>
+    <power_coefficient>
+      <breakpoints of="advance_ratio">0 0.1 0.2 0.3 0.4 0.5 0.6 0.7 0.8 0.9 1 1.1 1.2 1.3 1.4 1.5 1.6 1.7 1.8 1.9 2 2.5 3 3.5 4 4.5 5</breakpoints>
+      <values>0.066 0.065 0.064 0.062 0.06 0.058 0.054 0.047 0.037 0.025 0.011 -0.005 -0.02 -0.033 -0.044 -0.054 -0.064 -0.074 -0.084 -0.095 -0.106 -0.165 -0.232 -0.307 -0.387 -0.481 -0.575</values>
+    </power_coefficient>
+  </propeller>
   <!-- Wing tanks, selector on BOTH. -->
   <fuel_tank name="tanks" flow="propulsion/engine/fuel-flow">
     <compartment name="left">

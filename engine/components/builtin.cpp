@@ -12,6 +12,7 @@ namespace kestrel {
 void register_builtin_components(Registry& registry)
 {
     register_aerodynamics(registry);
+    register_drag_chute(registry);
     register_aircraft_aerodynamics(registry);
     register_propulsion(registry);
     register_mass_items(registry);

@@ -1,22 +1,38 @@
-// A component: one XML element that makes forces or holds state. It reads its parameters once, at load,
-// declares the states, table hints and signals it owns, and then computes its force and moment in body
-// axes about the body reference point from a read-only view of the flight. Components are immutable
-// after load; everything that changes lives in the simulation's arrays, so one vehicle may be flown
-// by many simulations on many threads.
+// The component contract: everything a component author needs, in eight concepts.
+//
+//  1. Component     one XML element's model (a wing, a wheel, an engine, a control law), immutable after
+//                   load; evaluate() gives its loads, its state derivatives and its outputs.
+//  2. BuildContext  what its factory declares at load (components/registry.h): the signals it reads (the
+//                   only way to a SignalId) and writes, its states, shafts, table hints and step cache.
+//  3. Needs         what an evaluation depends on: the flight (a FlightView is given), or signals alone
+//                   (a SignalMap: no view, no continuous state). The loader derives the schedule from
+//                   this and the reads: what is constant over a step, what runs in RK4 stages 2-4.
+//  4. FlightView    the flight at one evaluation: velocities, frames, air, ground.
+//  5. ComponentIo   its own slice of the simulation's arrays: states, derivatives, hints, discrete
+//                   states, signals, step cache, shaft links.
+//  6. ForceMoment   its force and moment in body axes about the body reference point, added to the
+//                   aerodynamic or the other total (Loads).
+//  7. MassSum       the mass, first moment and inertia it adds (point masses, fuel).
+//  8. Discrete states  z, held through a step and advanced once a step (filters, integrators); a
+//                   sampled law is evaluated at step ends and held through the next step's stages.
+//
+// Everything that changes lives in the simulation's arrays, so one vehicle may be flown by many
+// simulations on many threads. Where a component's arrays are is the loader's business (model/schedule).
 #pragma once
 
 #include "atmosphere/us1976.h"
+#include "dynamics/mass_sum.h"
 #include "earth/ground.h"
 #include "math/rotation.h"
 #include "math/table.h"
-#include "sim/signal_catalog.h"
+#include "signals/signal_catalog.h"
 
 #include <cstdint>
 #include <string>
 
 namespace kestrel {
 
-// The flight as every component sees it at one evaluation (one RK4 stage).
+// The flight as a component that needs it sees it at one evaluation (one RK4 stage).
 struct FlightView {
     double time = 0.0;
     Vec3 vel_bas = Vec3::Zero();     // velocity of the body reference point relative to the Earth, body axes
@@ -39,45 +55,27 @@ struct FlightView {
     double airspeed = 0.0;           // true airspeed [m/s]
     double mach = 0.0;
     double dynamic_pressure = 0.0;   // [Pa]
-    const double* signals = nullptr; // every signal, by SignalId
-    // By SignalId, whether this evaluation must write the signal: in RK4 stages 2-4 those some component
-    // reads; at a step's end those and what the run watches; all of them when an unwatched signal is
-    // read (sim/stage_plan.h). A component may skip the work behind an output that is not wanted.
-    // Null (a view made by hand) wants everything.
-    const std::uint8_t* wanted = nullptr;
-    bool want(SignalId id) const { return !wanted || wanted[id] != 0; }
-    // RK4 stages 2-4: ComponentIo::held holds what this step's first evaluation put there.
-    bool inner_stage = false;
+};
+
+// A component's link to a shaft (BuildContext::attach_shaft): its own axle's speed, and the torque it
+// applies to that axle (positive in the sense of rotation: an engine's drive; a propeller's is negative).
+struct ShaftLink {
+    double speed = 0.0;  // [rad/s], written by the simulation before the component is evaluated
+    double torque = 0.0; // [N·m], written by the component
 };
 
 // What a component owns in the simulation's arrays, for one evaluation.
 struct ComponentIo {
-    const double* x = nullptr;  // its continuous states
-    double* xdot = nullptr;     // their derivatives, to be written
-    TableHint* hints = nullptr; // its table interval hints
-    const double* z = nullptr;  // its discrete states, held through the step (see update_discrete)
-    double* signals = nullptr;  // the signal array: a component writes only the signals it declared
-    // Its held values (BuildContext::add_held): written at a step's first evaluation, read in its
-    // stages 2-4 (FlightView::inner_stage).
-    double* held = nullptr;
-    // False when this evaluation wants none of this component's outputs (FlightView::wanted): it may
-    // then skip writing them. Its force and derivatives are always due.
+    const double* x = nullptr;    // its continuous states
+    double* xdot = nullptr;       // their derivatives, to be written
+    TableHint* hints = nullptr;   // its table interval hints
+    const double* z = nullptr;    // its discrete states, held through the step (see update_discrete)
+    double* signals = nullptr;    // every signal by SignalId: it reads those it declared, writes its outputs
+    const double* cache = nullptr; // its step cache (BuildContext::add_cache), filled by fill_cache
+    ShaftLink* shafts = nullptr;  // its shaft links, in the order it attached them
+    // False when nothing reads this component's outputs at this evaluation (the schedule knows): it may
+    // then skip writing them. Its loads and derivatives are always due.
     bool outputs_wanted = true;
-};
-
-// Mass, first moment and inertia about the body reference point O, summed over parts (eq. 2.210-2.213).
-struct MassSum {
-    double mass = 0.0;                        // [kg]
-    Vec3 first_moment_bas = Vec3::Zero();     // S = Σ m·r [kg·m]
-    Mat3 inertia_o = Mat3::Zero();            // about O, body axes [kg·m²]
-
-    // Adds a point mass (eq. 2.210 with I_0 = 0).
-    void add_point(double m, const Vec3& r_bas)
-    {
-        mass += m;
-        first_moment_bas += m * r_bas;
-        inertia_o += m * (r_bas.squaredNorm() * Mat3::Identity() - r_bas * r_bas.transpose());
-    }
 };
 
 struct ForceMoment {
@@ -85,16 +83,33 @@ struct ForceMoment {
     Vec3 mom_bas = Vec3::Zero(); // [N·m] about the body reference point
 };
 
-// Which total a component's force adds to (each total is a signal family, e.g. aero/force-x); `none`
-// for components that make no force at all (control laws, mass items), whose ForceMoment is not read.
-enum class ForceGroup { aerodynamic, other, none };
+// Which total a component's loads add to (each total is a signal family, e.g. aero/force-x); `none`
+// for components that make no force (control laws, mass items, shafts), whose ForceMoment is not read.
+enum class Loads { aerodynamic, other, none };
 
-// The empty defaults of the per-step calls are defined out of line (component.cpp): seen inline, GCC
-// guards every call through the base with a test for them.
+// What an evaluation of the component depends on. `signals`: only the signals it read at load, its
+// discrete states and its table hints (a SignalMap; it is given nothing else, so it cannot read more).
+// `flight`: the FlightView and its continuous states as well.
+enum class Needs { flight, signals };
+
+// The empty defaults are defined out of line (component.cpp): seen inline, GCC guards every call
+// through the base with a test for them.
 class Component {
 public:
     virtual ~Component() = default;
+    // Its loads, the derivatives of its states and its outputs at one evaluation.
     virtual void evaluate(const FlightView& flight, const ComponentIo& io, ForceMoment& out) const = 0;
+    // Writes the component's continuous states at the start of a run (they start at zero otherwise).
+    virtual void initial_state(double* x) const;
+
+    // The step cache (BuildContext::add_cache): filled once a step, before the step's first evaluation
+    // of this component (and any full one), from signals the schedule holds constant over the step
+    // (BuildContext::step_constant) and the hints; every evaluation of the step reads it through
+    // ComponentIo::cache. What it holds must be what evaluate would compute from those signals at any
+    // stage: the suite flies every bundled aircraft with the cache filled at every stage as well
+    // (Simulation::Schedule::unscheduled) and requires the same output to the bit.
+    virtual void fill_cache(const double* signals, TableHint* hints, double* cache) const;
+
     // Components that carry mass (point masses, fuel tanks) add it here. It is read at the start of
     // each step, from the states and signals then, so the mass matrix changes at most once a step.
     virtual bool has_mass() const { return false; }
@@ -103,78 +118,51 @@ public:
     // then sums it again only after an input changes.
     virtual bool mass_from_inputs() const { return false; }
 
-    // Discrete-time parts (filters, integrators and controllers written as data) keep discrete states z.
-    // Within a step every evaluation sees z_n; once per step, before the RK4 stages, the simulation asks
-    // for z_{n+1} from z_n and the signals at the step's start (t_n), and installs it after the step.
+    // Discrete-time parts (filters, integrators and controllers written as data) keep discrete states z,
+    // zero at the start unless initial_discrete says otherwise. Within a step every evaluation sees z_n;
+    // once per step, before the RK4 stages, the simulation asks for z_{n+1} from z_n and the signals at
+    // the step's start (t_n), and installs it after the step.
     virtual void update_discrete(double dt, const double* z, double* z_next, const double* signals) const;
-    virtual void initial_discrete(double* z) const
-    {
-        for (std::uint32_t i = 0; i < discrete_count; ++i)
-            z[i] = 0.0;
-    }
-
-    // True when the component's outputs are a function only of the signals it read at load (through
-    // BuildContext::read_signal) and of its discrete states: it reads nothing of the FlightView and has
-    // no continuous state. Such a component fed only by inputs and other such components gives the same
-    // outputs at every RK4 stage of a step, so it is evaluated once per step (see step_constant).
-    virtual bool pure() const { return false; }
-
+    virtual void initial_discrete(double* z) const;
     // True for a sampled component (sampling="step" on a control law): evaluated at each step's end (and
-    // in any full evaluation) from that state, its outputs held through the next step's RK4 stages, as a
-    // flight computer samples and holds. A pure component that is sampled is constant over a step
-    // whatever it reads.
+    // in any full evaluation), its outputs held through the next step's RK4 stages, as a flight computer
+    // samples and holds. A sampled signal map is constant over a step whatever it reads.
     virtual bool sampled() const { return false; }
-
-    // A signal map: outputs from signals, discrete states and table hints alone (control laws, control
-    // channels, point masses), with no FlightView, no continuous state and no force. The stage loop calls
-    // evaluate_signals for these directly, with no view or force to build and no force to add up.
-    virtual bool maps_signals() const { return false; }
-    virtual void evaluate_signals(double* signals, const double* z, TableHint* hints) const;
-
-    // Writes the component's continuous states at the start of a run (zero unless overridden).
-    virtual void initial_state(double* x) const
-    {
-        for (std::uint32_t i = 0; i < state_count; ++i)
-            x[i] = 0.0;
-    }
 
     const std::string& name() const { return name_; }
     const std::string& kind() const { return kind_; }
-    ForceGroup group() const { return group_; }
-
-    // Offsets into the simulation's arrays, set by the builder.
-    std::uint32_t state_offset = 0, state_count = 0;
-    std::uint32_t hint_offset = 0, hint_count = 0;
-    std::uint32_t discrete_offset = 0, discrete_count = 0;
-    std::uint32_t held_offset = 0, held_count = 0;
-    SignalId output_offset = 0, output_count = 0; // the signals it declared, consecutive
-    bool step_constant = false; // pure() and sampled, or every signal it reads is constant over a step
-    // Runs in RK4 stages 2-4: not step-constant, and with a force, a state or an output that a component
-    // running there reads (sim/stage_plan.h).
-    bool in_stages = false;
+    Loads loads() const { return loads_; }
+    Needs needs() const { return needs_; }
 
 protected:
-    Component(std::string kind, std::string name, ForceGroup group)
-        : name_(std::move(name)), kind_(std::move(kind)), group_(group)
+    Component(std::string kind, std::string name, Loads loads)
+        : name_(std::move(name)), kind_(std::move(kind)), loads_(loads), needs_(Needs::flight)
     {
     }
 
 private:
+    friend class SignalMap; // the one kind that needs signals alone
+    struct SignalsAlone {};
+    Component(std::string kind, std::string name, SignalsAlone)
+        : name_(std::move(name)), kind_(std::move(kind)), loads_(Loads::none), needs_(Needs::signals)
+    {
+    }
+
     std::string name_;
     std::string kind_;
-    ForceGroup group_;
+    Loads loads_;
+    Needs needs_;
 };
 
-// The base of the signal maps (Component::maps_signals): no force, and an evaluate that is
-// evaluate_signals.
+// The base of the components that need signals alone (Needs::signals): control laws, control channels,
+// point masses. No loads, no continuous state, no view of the flight: evaluate_signals is all they have.
 class SignalMap : public Component {
 public:
-    // Out of line for the reason Component's defaults are.
+    virtual void evaluate_signals(double* signals, const double* z, TableHint* hints) const = 0;
     void evaluate(const FlightView& flight, const ComponentIo& io, ForceMoment& out) const final;
-    bool maps_signals() const final { return true; }
 
 protected:
-    SignalMap(std::string kind, std::string name) : Component(std::move(kind), std::move(name), ForceGroup::none) {}
+    SignalMap(std::string kind, std::string name) : Component(std::move(kind), std::move(name), SignalsAlone{}) {}
 };
 
 } // namespace kestrel

@@ -1,5 +1,6 @@
 #include "components/registry.h"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace kestrel {
@@ -14,7 +15,7 @@ SignalId BuildContext::add_output(const XmlNode& where, const std::string& name,
     }
 }
 
-SignalId BuildContext::read_signal(const XmlNode& where, const std::string& name) const
+SignalId BuildContext::read_signal(const XmlNode& where, const std::string& name)
 {
     const auto id = signals_.find(name);
     if (!id)
@@ -29,32 +30,61 @@ SignalId BuildContext::read_signal(const XmlNode& where, const std::string& name
     return *id;
 }
 
-std::uint32_t BuildContext::add_states(const std::vector<StateInfo>& states)
+void BuildContext::add_states(const std::vector<StateInfo>& states)
 {
-    const auto first = state_count();
     states_.insert(states_.end(), states.begin(), states.end());
-    return first;
 }
 
-std::uint32_t BuildContext::add_discrete_states(const std::vector<std::string>& names)
+void BuildContext::add_discrete_states(const std::vector<std::string>& names)
 {
-    const auto first = discrete_count();
     discrete_names_.insert(discrete_names_.end(), names.begin(), names.end());
-    return first;
 }
 
-std::uint32_t BuildContext::add_hints(std::uint32_t count)
+void BuildContext::add_shaft(const XmlNode& where, const std::string& name, const ShaftSpec& spec)
 {
-    const auto first = hints_;
-    hints_ += count;
-    return first;
+    for (const Shaft& s : shafts_)
+        if (s.name == name)
+            where.fail("a shaft named '" + name + "' already exists");
+    if (!(spec.inertia >= 0.0) || !std::isfinite(spec.inertia))
+        where.fail("a shaft's inertia must be finite and not negative");
+    Shaft s;
+    s.name = name;
+    s.state = state_count();
+    s.inertia = spec.inertia;
+    s.spin_bas = spec.spin_bas;
+    s.spin_moment_bas = spec.inertia * spec.spin_bas;
+    states_.push_back({spec.prefix + "speed", dim::angular_velocity});
+    s.out_acceleration = add_output(where, spec.prefix + "acceleration", dim::angular_velocity / dim::time,
+                                    "dω/dt of the shaft, from the torques on it");
+    for (int i = 0; i < 3; ++i)
+        s.out_moment[i] = add_output(where, spec.prefix + "moment-" + "lmn"[i], dim::moment,
+                                     "the reaction of the shaft's spinning parts on the airframe, −(dh/dt + Ω × h)");
+    // Written after every component's loads, so no component can read them within an evaluation (as the
+    // load totals); the evaluations that outputs see write them.
+    for (SignalId id : {s.out_acceleration, s.out_moment[0], s.out_moment[1], s.out_moment[2]})
+        signals_.mutable_info(id).component_readable = false;
+    shafts_.push_back(std::move(s));
 }
 
-std::uint32_t BuildContext::add_held(std::uint32_t count)
+void BuildContext::attach_shaft(const XmlNode& where, const std::string& shaft, const ShaftAttachment& a)
 {
-    const auto first = held_;
-    held_ += count;
-    return first;
+    for (Shaft& s : shafts_) {
+        if (s.name != shaft)
+            continue;
+        if (!(a.gear_ratio > 0.0) || !std::isfinite(a.gear_ratio))
+            where.fail("the gear ratio to shaft '" + shaft + "' must be positive and finite");
+        if (!(a.inertia >= 0.0) || !std::isfinite(a.inertia))
+            where.fail("the inertia on shaft '" + shaft + "' must be finite and not negative");
+        s.inertia += a.gear_ratio * a.gear_ratio * a.inertia;
+        s.spin_moment_bas += a.gear_ratio * a.inertia * a.spin_bas.value_or(s.spin_bas);
+        s.links.emplace_back(links_++, a.gear_ratio);
+        return;
+    }
+    std::string known;
+    for (const Shaft& s : shafts_)
+        known += (known.empty() ? "" : ", ") + s.name;
+    where.fail("no shaft named '" + shaft + "' is declared above this component" +
+               (known.empty() ? std::string("; declare it with <shaft name=\"" + shaft + "\">") : "; shafts: " + known));
 }
 
 void Registry::add(const std::string& element, ComponentFactory factory, std::string summary)

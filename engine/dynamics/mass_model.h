@@ -2,8 +2,8 @@
 // change of mass (not per RK4 stage): eq. 2.25 is then one 6×6 product per stage.
 #pragma once
 
-#include "components/component.h"
-#include "components/mass/mass_properties.h"
+#include "dynamics/mass_sum.h"
+#include "dynamics/mass_properties.h"
 
 #include <Eigen/LU>
 

@@ -4,7 +4,7 @@
 // Names resolve and dimensions are checked once, at load; evaluation reads slots only.
 #pragma once
 
-#include "sim/signal_catalog.h"
+#include "signals/signal_catalog.h"
 #include "xml/units.h"
 
 #include <cstdint>

@@ -1,7 +1,7 @@
 #include "script/runner.h"
 
 #include "script/checkpoint.h"
-#include "script/csv_writer.h"
+#include "io/csv_writer.h"
 
 #include <algorithm>
 #include <chrono>

@@ -5,8 +5,8 @@
 #include "script/condition.h"
 #include "sim/environment.h"
 #include "sim/initial_conditions.h"
-#include "sim/trim.h"
-#include "sim/vehicle.h"
+#include "trim/trim.h"
+#include "model/vehicle.h"
 #include "xml/units.h"
 
 #include <filesystem>

@@ -2,8 +2,8 @@
 // the vehicle. Throws LoadError at the offending element for any bad input.
 #pragma once
 
-#include "sim/trim.h"
-#include "sim/vehicle.h"
+#include "trim/trim.h"
+#include "model/vehicle.h"
 #include "xml/document.h"
 
 namespace kestrel {

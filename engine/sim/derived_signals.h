@@ -7,27 +7,12 @@
 #include "earth/geodetic.h"
 #include "math/rotation.h"
 #include "math/table.h"
-#include "sim/core_signals.h"
+#include "signals/core_signals.h"
 #include "sim/environment.h"
 
 #include <cstdint>
 
 namespace kestrel {
-
-// Signals computed together, as bits of a mask.
-namespace derived {
-inline constexpr std::uint32_t position = 1;    // latitude, longitude, ECEF
-inline constexpr std::uint32_t inertial = 2;    // ECI position and velocity
-inline constexpr std::uint32_t ned = 4;         // NED velocity, climb rate, ground speed
-inline constexpr std::uint32_t attitude = 8;    // Euler angles
-inline constexpr std::uint32_t air_data = 16;   // calibrated and equivalent airspeed
-inline constexpr std::uint32_t air_angles = 32; // angle of attack, sideslip
-inline constexpr std::uint32_t wind = 64;       // wind in NED
-inline constexpr std::uint32_t all = 127;
-} // namespace derived
-
-// The group a derived signal belongs to (0 for any other signal).
-std::uint32_t derived_group(const CoreSignals& cs, SignalId id);
 
 // What every group is computed from.
 struct DerivedInputs {
@@ -43,7 +28,7 @@ struct DerivedInputs {
 // From a state vector. `wind_hints`: the three table hints of the wind profile.
 DerivedInputs derived_inputs(const Environment& env, const double* x, TableHint* wind_hints);
 
-// Writes the signals of `groups`. With `wanted` (by SignalId, as FlightView::wanted) a signal whose
+// Writes the signals of `groups`. With `wanted` (by SignalId, as StagePlan::wanted) a signal whose
 // flag is 0 may be left unwritten, and the work behind it skipped; null writes them all.
 void write_derived_signals(const CoreSignals& cs, const Environment& env, const DerivedInputs& in,
                            std::uint32_t groups, double* sig, const std::uint8_t* wanted = nullptr);

@@ -4,8 +4,10 @@
 #include "earth/gravity.h"
 #include "sim/derived_signals.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
 
 namespace kestrel {
@@ -57,7 +59,8 @@ bool all_finite(const double* v, std::size_t n)
 
 } // namespace
 
-Simulation::Simulation(std::shared_ptr<const Vehicle> vehicle, Environment environment, double step)
+Simulation::Simulation(std::shared_ptr<const Vehicle> vehicle, Environment environment, double step,
+                       Schedule schedule)
     : vehicle_(std::move(vehicle)), env_(std::move(environment)), mass_(mass_about_origin(vehicle_->mass)), dt_(step)
 {
     if (!(dt_ > 0.0) || !std::isfinite(dt_))
@@ -69,15 +72,19 @@ Simulation::Simulation(std::shared_ptr<const Vehicle> vehicle, Environment envir
     z_.assign(vehicle_->discrete_names.size(), 0.0);
     z_next_ = z_;
     hints_.assign(vehicle_->component_hints + 3, 0);
-    held_.assign(vehicle_->component_held, 0.0);
+    cache_.assign(vehicle_->component_cache, 0.0);
+    links_.assign(vehicle_->component_links, ShaftLink{});
     for (SignalId id = 0; id < vehicle_->signals.size(); ++id)
         if (vehicle_->signals.info(id).access == SignalAccess::input)
             inputs_.push_back(id);
-    plan_ = StagePlan(*vehicle_, hints_.data(), held_.data(), static_cast<std::uint32_t>(rigid::count));
-    for (const auto& c : vehicle_->components)
+    plan_ = StagePlan(*vehicle_, hints_.data(), signals_.data(), cache_.data(), links_.data(),
+                      static_cast<std::uint32_t>(rigid::count), schedule);
+    for (std::size_t i = 0; i < vehicle_->components.size(); ++i) {
+        const Component* c = vehicle_->components[i].get();
         if (c->has_mass())
             (c->mass_from_inputs() ? input_mass_components_ : state_mass_components_)
-                .push_back({c.get(), static_cast<std::uint32_t>(rigid::count + c->state_offset)});
+                .push_back({c, static_cast<std::uint32_t>(rigid::count + vehicle_->layout[i].state_offset)});
+    }
     base_mass_ = mass_about_origin(vehicle_->mass);
 
     const CoreSignals& cs = vehicle_->core;
@@ -87,10 +94,18 @@ Simulation::Simulation(std::shared_ptr<const Vehicle> vehicle, Environment envir
             any = any || vehicle_->read_in_stages[id] != 0;
         return any;
     };
-    later_writes_.motion = read({cs.height, cs.height_agl, cs.u, cs.v, cs.w, cs.p, cs.q, cs.r, cs.p_inertial,
-                                 cs.q_inertial, cs.r_inertial});
-    later_writes_.air = read({cs.temperature, cs.pressure, cs.density, cs.speed_of_sound, cs.dynamic_viscosity,
-                              cs.kinematic_viscosity, cs.true_airspeed, cs.mach, cs.dynamic_pressure});
+    const bool unscheduled = schedule == Schedule::unscheduled;
+    later_writes_.motion = unscheduled || read({cs.height, cs.height_agl, cs.u, cs.v, cs.w, cs.p, cs.q, cs.r,
+                                                cs.p_inertial, cs.q_inertial, cs.r_inertial});
+    later_writes_.air = unscheduled || read({cs.temperature, cs.pressure, cs.density, cs.speed_of_sound,
+                                             cs.dynamic_viscosity, cs.kinematic_viscosity, cs.true_airspeed,
+                                             cs.mach, cs.dynamic_pressure});
+    shafts_ = Shafts(vehicle_->shafts);
+    for (std::size_t i : vehicle_->discrete_components)
+        discrete_.emplace_back(vehicle_->components[i].get(), vehicle_->layout[i].discrete_offset);
+    has_shafts_ = !shafts_.empty();
+    unscheduled_ = unscheduled;
+    derived_inner_groups_ = unscheduled ? vehicle_->derived_stage_groups : vehicle_->derived_inner_groups;
 }
 
 std::string Simulation::state_name(std::size_t i) const
@@ -145,10 +160,12 @@ void Simulation::reset(const InitialConditions& ic, double start_time)
     att = dcm_to_quat(ecef2bas);
     vel = ned2bas * vel_ned;
     omg = omg_bas;
-    for (const auto& c : vehicle_->components)
-        c->initial_state(&x_[rigid::count + c->state_offset]);
-    for (const auto& c : vehicle_->components)
-        c->initial_discrete(z_.data() + c->discrete_offset);
+    std::fill(z_.begin(), z_.end(), 0.0);
+    for (std::size_t i = 0; i < vehicle_->components.size(); ++i) {
+        const ComponentLayout& at = vehicle_->layout[i];
+        vehicle_->components[i]->initial_state(&x_[rigid::count + at.state_offset]);
+        vehicle_->components[i]->initial_discrete(z_.data() + at.discrete_offset);
+    }
     for (const auto& [index, value] : ic.state_values)
         x_.at(rigid::count + index) = value;
     update_mass();
@@ -309,9 +326,7 @@ void Simulation::evaluate(const double* x, double* xdot, double t, StageKind kin
     view.airspeed = view.vel_air_bas.norm();
     view.mach = view.airspeed / air.speed_of_sound;
     view.dynamic_pressure = 0.5 * air.density * view.airspeed * view.airspeed;
-    view.signals = sig;
-    view.wanted = plan_.wanted(kind);
-    view.inner_stage = later_stage;
+    const std::uint8_t* wanted = plan_.wanted(kind);
     const bool motion = !later_stage || later_writes_.motion, air_data = !later_stage || later_writes_.air;
     const bool loads = !later_stage;
 
@@ -339,10 +354,10 @@ void Simulation::evaluate(const double* x, double* xdot, double t, StageKind kin
 
     // What the components read, from what this evaluation has computed already: the values are those
     // derived_inputs() would give from the state. Stages 2-4 need only those their components read.
-    const std::uint32_t derived_groups = later_stage ? vehicle_->derived_inner_groups : vehicle_->derived_stage_groups;
+    const std::uint32_t derived_groups = later_stage ? derived_inner_groups_ : vehicle_->derived_stage_groups;
     if (derived_groups != 0) {
         const DerivedInputs in{r_ecef, ecef2bas, vel_bas, geo, frame.ecef2ned, wind_ned, view.ned2bas};
-        write_derived_signals(cs, env_, in, derived_groups, sig, view.wanted);
+        write_derived_signals(cs, env_, in, derived_groups, sig, wanted);
     }
 
     // Forces and moments about O from every component (eq. 2.3-2.4).
@@ -350,26 +365,41 @@ void Simulation::evaluate(const double* x, double* xdot, double t, StageKind kin
     Vec3 aero_for_bas = Vec3::Zero(), aero_mom_bas = Vec3::Zero();
     ForceMoment unused; // what components that make no force are handed
     const double* z = z_.data();
-    for (const StageSlot& c : plan_.slots(kind)) {
-        if (c.maps_signals) {
-            c.component->evaluate_signals(sig, z + c.discrete_offset, c.hints);
-            continue;
+    if (has_shafts_)
+        shafts_.give_speeds(x, rigid::count, links_.data());
+    // RK4 stages 2-4 fill no step cache (unless unscheduled): their loop has no test for it.
+    const auto run = [&](auto fills_caches) {
+        for (StageSlot& c : plan_.slots(kind)) {
+            if (c.signal_map) {
+                static_cast<const SignalMap*>(c.component)->evaluate_signals(sig, z + c.discrete_offset, c.io.hints);
+                continue;
+            }
+            ComponentIo& io = c.io;
+            if (fills_caches && c.fill_cache)
+                c.component->fill_cache(sig, io.hints, c.cache);
+            io.x = x + c.state_offset;
+            io.xdot = xdot + c.state_offset;
+            io.z = z + c.discrete_offset;
+            if (c.loads == Loads::none) {
+                c.component->evaluate(view, io, unused);
+                continue;
+            }
+            ForceMoment fm;
+            c.component->evaluate(view, io, fm);
+            for_bas += fm.for_bas;
+            mom_bas += fm.mom_bas;
+            if (loads && c.loads == Loads::aerodynamic) { // their total is a signal only
+                aero_for_bas += fm.for_bas;
+                aero_mom_bas += fm.mom_bas;
+            }
         }
-        const ComponentIo io{x + c.state_offset, xdot + c.state_offset, c.hints, z + c.discrete_offset, sig,
-                             c.held,       c.outputs_wanted};
-        if (c.group == ForceGroup::none) {
-            c.component->evaluate(view, io, unused);
-            continue;
-        }
-        ForceMoment fm;
-        c.component->evaluate(view, io, fm);
-        for_bas += fm.for_bas;
-        mom_bas += fm.mom_bas;
-        if (loads && c.group == ForceGroup::aerodynamic) { // their total is a signal only
-            aero_for_bas += fm.for_bas;
-            aero_mom_bas += fm.mom_bas;
-        }
-    }
+    };
+    if (later_stage && !unscheduled_)
+        run(std::false_type{});
+    else
+        run(std::true_type{});
+    if (has_shafts_)
+        mom_bas += shafts_.loads(x, rigid::count, links_.data(), omg_bas, xdot, loads ? sig : nullptr);
     const Vec3& cm_bas = mass_.cm_bas;
     if (loads) {
         const Vec3 aero_mom_cm = aero_mom_bas - cm_bas.cross(aero_for_bas);
@@ -401,8 +431,8 @@ bool Simulation::step()
     const double t = time(), h = dt_;
     // The stages find the air from the pressure at the step's start, which its evaluation wrote.
     air_anchor_ = env_.atmosphere.anchor(signals_[vehicle_->core.height], signals_[vehicle_->core.pressure]);
-    for (const Component* c : vehicle_->discrete_components)
-        c->update_discrete(h, z_.data() + c->discrete_offset, z_next_.data() + c->discrete_offset, signals_.data());
+    for (const auto& [component, at] : discrete_)
+        component->update_discrete(h, z_.data() + at, z_next_.data() + at, signals_.data());
     // Eq. 2.32-2.36 over the one state vector.
     double* stage = stage_.data();
     const double *x = x_.data(), *k1 = k1_.data(), *k2 = k2_.data(), *k3 = k3_.data(), *k4 = k4_.data();

@@ -1,7 +1,7 @@
 // A simulation: one vehicle (shared, read-only) flown in one environment, with all that changes while
 // flying in arrays of its own, sized once at construction: no allocation happens in a step.
 //
-// Formulation (see README, "Equations of motion"): the state is the ECEF position of the body
+// Formulation (engine/README.md, "Equations of motion"): the state is the ECEF position of the body
 // reference point O, the attitude quaternion ECEF→body, the velocity of O relative to the Earth in
 // body axes and the body angular velocity relative to inertial space in body axes. The translational
 // and rotational equations of eq. 2.19-2.20 get the frame terms of a rotating Earth (Coriolis and
@@ -13,9 +13,10 @@
 #include "dynamics/rigid_body.h"
 #include "sim/environment.h"
 #include "sim/initial_conditions.h"
+#include "sim/shafts.h"
 #include "sim/snapshot.h"
-#include "sim/stage_plan.h"
-#include "sim/vehicle.h"
+#include "model/stage_plan.h"
+#include "model/vehicle.h"
 
 #include <memory>
 #include <string>
@@ -27,7 +28,10 @@ enum class SimStatus { ok, non_finite };
 
 class Simulation {
 public:
-    Simulation(std::shared_ptr<const Vehicle> vehicle, Environment environment, double step);
+    // `schedule`: Schedule::unscheduled evaluates everything at every stage (model/stage_plan.h), the
+    // reference for checking that the derived schedule changes nothing.
+    Simulation(std::shared_ptr<const Vehicle> vehicle, Environment environment, double step,
+               Schedule schedule = Schedule::derived);
     // Its stage loop points into its own arrays: a move keeps them, a copy would not (snapshot() instead).
     Simulation(const Simulation&) = delete;
     Simulation& operator=(const Simulation&) = delete;
@@ -110,12 +114,13 @@ private:
     std::vector<double> z_, z_next_; // discrete states now and after this step
     std::vector<double> signals_;
     std::vector<TableHint> hints_; // components' first, then the wind's three
-    std::vector<double> held_;     // the components' held values (ComponentIo::held)
+    std::vector<double> cache_;    // the components' step caches (ComponentIo::cache)
+    std::vector<ShaftLink> links_; // the components' shaft links (ComponentIo::shafts)
     std::vector<SignalId> inputs_;
     StagePlan plan_;
     struct MassComponent {
         const Component* component;
-        std::uint32_t state_offset;
+        std::uint32_t state_offset; // into the whole state vector
     };
     // The components that carry mass: those whose mass only inputs set (point masses), summed with the
     // rigid body's own once per change of an input; and the others (fuel), added every step.
@@ -136,11 +141,16 @@ private:
     FlightView view_;      // what components see at the evaluation under way
     GeodeticFrame frame_;  // the local frame of that evaluation's state
     // The core signals RK4 stages 2-4 write, by family: only those some component reads (see
-    // FlightView::wanted); the step's first evaluation writes them all. The load totals are never read
+    // StagePlan::wanted); the step's first evaluation writes them all. The load totals are never read
     // by components (the loader refuses them), so those stages never write them.
     struct CoreWrites {
         bool motion = true, air = true;
     } later_writes_;
+    std::uint32_t derived_inner_groups_ = 0; // the derived groups RK4 stages 2-4 compute
+    bool has_shafts_ = false;
+    bool unscheduled_ = false; // Schedule::unscheduled
+    Shafts shafts_;
+    std::vector<std::pair<const Component*, std::uint32_t>> discrete_; // those with discrete states, their z
 };
 
 } // namespace kestrel

@@ -18,7 +18,7 @@ void write_snapshot(RecordWriter& out, const SimulationSnapshot& s)
     out.doubles("sim.k1", s.k1);
     out.doubles("sim.signals", s.signals);
     out.integers("sim.hints", std::vector<std::uint64_t>(s.hints.begin(), s.hints.end()));
-    out.doubles("sim.held", s.held);
+    out.doubles("sim.held", s.cache); // the key keeps format version 2
     out.doubles("sim.mass", s.mass);
     out.doubles("sim.ground-anchor", s.ground_anchor_ecef.data(), 3);
     out.doubles("sim.ground-up", s.ground_up_ecef.data(), 3);
@@ -39,7 +39,7 @@ SimulationSnapshot read_snapshot(RecordReader& in, const SimulationSnapshot& lik
             in.fail("sim.hints", "a table hint of " + std::to_string(h) + " is out of range");
         s.hints.push_back(static_cast<TableHint>(h));
     }
-    s.held = in.doubles("sim.held", like.held.size());
+    s.cache = in.doubles("sim.held", like.cache.size());
     s.mass = in.doubles("sim.mass", like.mass.size());
     const auto anchor = in.doubles("sim.ground-anchor", 3), up = in.doubles("sim.ground-up", 3);
     s.ground_anchor_ecef = Vec3(anchor[0], anchor[1], anchor[2]);
@@ -58,7 +58,7 @@ SimulationSnapshot Simulation::snapshot() const
     s.k1_valid = k1_valid_;
     s.signals = signals_;
     s.hints = hints_;
-    s.held = held_;
+    s.cache = cache_;
     s.mass.push_back(mass_.mass);
     for (const auto* block : {mass_.first_moment_bas.data(), mass_.cm_bas.data()})
         s.mass.insert(s.mass.end(), block, block + 3);
@@ -81,18 +81,18 @@ void Simulation::restore(const SimulationSnapshot& s)
     check("discrete states", s.z.size(), z_.size());
     check("signals", s.signals.size(), signals_.size());
     check("table hints", s.hints.size(), hints_.size());
-    check("held values", s.held.size(), held_.size());
+    check("step cache values", s.cache.size(), cache_.size());
     check("mass values", s.mass.size(), 52);
     start_time_ = s.start_time;
     steps_ = s.steps;
     x_ = s.x;
     z_ = s.z;
     k1_ = s.k1;
-    signals_ = s.signals;
     input_mass_valid_ = false; // the inputs are the snapshot's
-    // Copied into place: the stage plan points into both arrays.
+    // Copied into place: the stage plan points into these arrays.
+    std::copy(s.signals.begin(), s.signals.end(), signals_.begin());
     std::copy(s.hints.begin(), s.hints.end(), hints_.begin());
-    std::copy(s.held.begin(), s.held.end(), held_.begin());
+    std::copy(s.cache.begin(), s.cache.end(), cache_.begin());
     const double* m = s.mass.data();
     mass_.mass = m[0];
     mass_.first_moment_bas = Eigen::Map<const Vec3>(m + 1);

@@ -24,7 +24,7 @@ struct SimulationSnapshot {
     std::uint64_t steps = 0;
     std::vector<double> x, z, k1, signals;
     std::vector<TableHint> hints;
-    std::vector<double> held; // the components' held values (ComponentIo::held), which k1 was found with
+    std::vector<double> cache; // the components' step caches (ComponentIo::cache), which k1 was found with
     bool k1_valid = false;
     std::vector<double> mass; // MassModel: mass, S, CM, I_O, M⁻¹ (52 values)
     Vec3 ground_anchor_ecef = Vec3::Zero(), ground_up_ecef = Vec3::Zero();

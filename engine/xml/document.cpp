@@ -40,6 +40,14 @@ std::string join(const std::set<std::string, std::less<>>& names)
     return out;
 }
 
+// The same limit for a file and a text, so that both fail alike.
+void check_size(const std::string& file, std::uintmax_t size)
+{
+    if (size > max_xml_file_bytes)
+        throw LoadError(file, 0, "", "file is " + std::to_string(size) + " bytes, more than the limit of " +
+                                         std::to_string(max_xml_file_bytes) + " bytes for an XML file");
+}
+
 } // namespace
 
 std::optional<double> parse_number(std::string_view text)
@@ -66,9 +74,7 @@ XmlDocument::XmlDocument(const std::filesystem::path& path) : path_(path), file_
     const auto size = std::filesystem::file_size(path, ec);
     if (ec)
         throw LoadError(file_, 0, "", "cannot read file size: " + ec.message());
-    if (size > max_xml_file_bytes)
-        throw LoadError(file_, 0, "", "file is " + std::to_string(size) + " bytes, more than the limit of " +
-                                          std::to_string(max_xml_file_bytes) + " bytes for an XML file");
+    check_size(file_, size);
     // Read straight into one string of the known size: a stream buffer and its copy would hold the
     // text twice more while tinyxml2 parses its own.
     std::ifstream in(path, std::ios::binary);
@@ -76,6 +82,22 @@ XmlDocument::XmlDocument(const std::filesystem::path& path) : path_(path), file_
     in.read(content.data(), static_cast<std::streamsize>(size));
     if (!in || in.gcount() != static_cast<std::streamsize>(size))
         throw LoadError(file_, 0, "", "cannot read file");
+    parse(content);
+}
+
+XmlDocument XmlDocument::from_text(std::string text, std::string display_name)
+{
+    return XmlDocument(FromText{}, std::move(text), std::move(display_name));
+}
+
+XmlDocument::XmlDocument(FromText, std::string text, std::string display_name) : file_(std::move(display_name))
+{
+    check_size(file_, text.size());
+    parse(text);
+}
+
+void XmlDocument::parse(const std::string& content)
+{
     std::size_t tags = 0;
     for (std::size_t i = 0; i < content.size(); ++i) {
         if (content[i] == '<' && ++tags > max_xml_tags) {

@@ -32,6 +32,11 @@ class XmlDocument {
 public:
     // Reads and parses `path`; throws LoadError for a missing, oversized or malformed file.
     explicit XmlDocument(const std::filesystem::path& path);
+    // Parses `text` held in memory, with the limits and located errors of a file: messages name
+    // `display_name` (e.g. "inline.xml") where they would name the file. There is no file, so path()
+    // is empty; a reader that resolves a name relative to the document resolves it against the
+    // current directory, and one that reads the document again by its path finds nothing.
+    static XmlDocument from_text(std::string text, std::string display_name);
     XmlDocument(const XmlDocument&) = delete;
     XmlDocument& operator=(const XmlDocument&) = delete;
 
@@ -46,6 +51,10 @@ public:
 
 private:
     friend class XmlNode;
+    struct FromText {};
+    XmlDocument(FromText, std::string text, std::string display_name);
+    // The checks and the parse common to a file and a text: the tag limit, the XML, one root.
+    void parse(const std::string& content);
     struct Seen {
         bool used = false;
         bool text_read = false;

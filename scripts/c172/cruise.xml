@@ -13,7 +13,7 @@
     <height unit="ft">8000</height>
     <true_airspeed unit="kt">120</true_airspeed>
     <attitude unit="deg"><yaw>90</yaw></attitude>
-    <state name="propulsion/engine/shaft-speed" unit="rpm">2600</state>
+    <state name="propulsion/crankshaft/speed" unit="rpm">2600</state>
   </initial>
   <trim mode="level" airspeed="120 kt" height="8000 ft" heading="90 deg">
     <control signal="controls/elevator" min="-1" max="1"/>

@@ -11,7 +11,7 @@
     <height unit="ft">3000</height>
     <true_airspeed unit="kt">71</true_airspeed>
     <attitude unit="deg"><yaw>90</yaw></attitude>
-    <state name="propulsion/engine/shaft-speed" unit="rpm">1200</state>
+    <state name="propulsion/crankshaft/speed" unit="rpm">1200</state>
   </initial>
   <trim mode="climb" calibrated_airspeed="68 kt">
     <control signal="controls/elevator" min="-1" max="1"/>

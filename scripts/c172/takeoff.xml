@@ -13,7 +13,7 @@
     <longitude unit="deg">-122.4</longitude>
     <height unit="m">1.2</height>
     <attitude unit="deg"><yaw>280</yaw></attitude>
-    <state name="propulsion/engine/shaft-speed" unit="rpm">800</state>
+    <state name="propulsion/crankshaft/speed" unit="rpm">800</state>
   </initial>
   <trim mode="ground">
     <set signal="controls/brake-left" value="1"/>

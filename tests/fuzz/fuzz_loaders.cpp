@@ -4,7 +4,7 @@
 // fuzzed after a valid header for NASA case 1, so that the fingerprint does not stop them all.
 #include "script/checkpoint.h"
 #include "script/scenario.h"
-#include "sim/vehicle.h"
+#include "model/vehicle.h"
 #include "xml/error.h"
 
 #include <cstdint>

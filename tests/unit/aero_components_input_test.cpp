@@ -34,24 +34,18 @@ std::string replace(std::string text, const std::string& what, const std::string
 void check_bad(const std::string& components, const std::string& marker, const std::string& element,
                const std::string& message)
 {
-    const std::string xml = simple_aircraft(components, inputs);
+    const std::string xml = aircraft_xml({.mass = probe_mass, .inputs = inputs, .components = components});
     INFO(xml);
-    try {
-        load_text(xml);
-        FAIL("loaded without error");
-    } catch (const LoadError& e) {
-        INFO(e.what());
-        CHECK(e.line() == line_of(xml, marker));
-        CHECK(e.element().find(element) != std::string::npos);
-        CHECK(e.message().find(message) != std::string::npos);
-    }
+    const LoadError e = require_load_error(xml, {message});
+    CHECK(e.line() == line_of(xml, marker));
+    CHECK(e.element().find(element) != std::string::npos);
 }
 
 } // namespace
 
 TEST_CASE("a good tail-off, fuselage and stabilizer load and declare their signals", "[aero][xml]")
 {
-    auto v = load_text(simple_aircraft(good_wing + good_tail, inputs));
+    auto v = load_text(aircraft_xml({.mass = probe_mass, .inputs = inputs, .components = good_wing + good_tail}));
     for (const char* name : {"aero/wing/force-z", "aero/wing/moment-l", "aero/wing/left-alpha", "aero/wing/right-beta",
                              "aero/tail/alpha", "aero/tail/downwash", "aero/tail/lift-coefficient"})
         CHECK(v->signals.find(name));
@@ -70,7 +64,7 @@ TEST_CASE("multiply=\"signal\" makes a table or derivative term the term times t
         // The same attribute in the whole-body <aerodynamics> element.
         "<aerodynamics name=\"old\"><reference_area unit=\"m2\">1</reference_area>"
         "<side><derivative of=\"beta\" multiply=\"controls/flaps\" unit=\"1/rad2\">-1</derivative></side></aerodynamics>\n";
-    Probe p(load_text(simple_aircraft(body, inputs)));
+    Probe p(load_text(aircraft_xml({.mass = probe_mass, .inputs = inputs, .components = body})));
     const double alpha = 2 * deg, beta = 3 * deg, flaps = 10 * deg;
     p.input("controls/flaps", flaps);
     p.fly(air_velocity(30.0, alpha, beta));
@@ -155,11 +149,11 @@ TEST_CASE("a coefficient set holds nothing unless its component asks, and reserv
           "[aero][xml]")
 {
     // A component of another kind that reads a coefficient set and never asks for held terms: its
-    // program must not touch ComponentIo::held, which it reserved none of.
+    // program must not touch ComponentIo::cache, which it reserved none of.
     struct Reader final : Component {
         CoefficientTables tables;
         CoefficientSet set;
-        Reader(const XmlNode& node, BuildContext& ctx) : Component("coefficient_reader", "reader", ForceGroup::none)
+        Reader(const XmlNode& node, BuildContext& ctx) : Component("coefficient_reader", "reader", Loads::none)
         {
             std::uint32_t hint = 0;
             set = read_coefficient_set(node, ctx, tables, hint);
@@ -168,23 +162,27 @@ TEST_CASE("a coefficient set holds nothing unless its component asks, and reserv
         }
         void evaluate(const FlightView&, const ComponentIo&, ForceMoment&) const override {}
     };
-    Registry r = aero_registry();
+    Registry r = builtin_registry();
     r.add("coefficient_reader", [](const XmlNode& node, BuildContext& ctx) -> std::unique_ptr<Component> {
         return std::make_unique<Reader>(node, ctx);
     }, "test");
-    AeroTempDir dir;
     const auto load = [&](const std::string& attrs) {
-        const auto file = dir.path / "a.xml";
-        std::ofstream(file, std::ios::binary) << simple_aircraft(
-            "<coefficient_reader" + attrs + "><lift><derivative of=\"controls/aileron\">2</derivative></lift>"
-            "</coefficient_reader>", inputs);
-        return load_vehicle(file, r);
+        return load_text(aircraft_xml({.mass = probe_mass,
+                                       .inputs = inputs,
+                                       .components = "<coefficient_reader" + attrs +
+                                                     "><lift><derivative of=\"controls/aileron\">2</derivative>"
+                                                     "</lift></coefficient_reader>"}),
+                         r);
+    };
+    const auto program = [](const Vehicle& v) -> const auto& {
+        return static_cast<const Reader&>(*v.components[0]).set.program;
     };
     const auto plain = load("");
-    CHECK(static_cast<const Reader&>(*plain->components[0]).set.program.held_count() == 0);
-    CHECK(plain->component_held == 0);
+    CHECK(program(*plain).cache_count() == 0);
+    CHECK(plain->component_cache == 0);
+    // An aileron term is held when asked: whatever the program holds, the component reserved.
     const auto holding = load(" hold=\"1\"");
-    CHECK(static_cast<const Reader&>(*holding->components[0]).set.program.held_count() == 6);
-    CHECK(holding->components[0]->held_count == 6);
-    CHECK(holding->component_held == 6);
+    CHECK(program(*holding).cache_count() > 0);
+    CHECK(holding->layout[0].cache_count == program(*holding).cache_count());
+    CHECK(holding->component_cache == program(*holding).cache_count());
 }

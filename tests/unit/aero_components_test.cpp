@@ -44,7 +44,7 @@ struct Figures {
 };
 Figures c172_figures()
 {
-    Probe all(load_vehicle(c172_aero_file(), aero_registry()));
+    Probe all(load_vehicle(c172_aero_file()));
     Probe wing(load_tail_off_only());
     Figures f{};
     const double a0 = 1.0 * deg, a1 = 3.0 * deg, db = 2.0 * deg;
@@ -68,13 +68,18 @@ TEST_CASE("positive pitching, rolling and yawing coefficients raise the nose, dr
     for (const char* axis : {"pitch", "roll", "yaw"}) {
         INFO(axis);
         const std::string c = std::string("<") + axis + "><constant>0.1</constant></" + axis + ">";
-        Probe body(load_text(simple_aircraft("<fuselage name=\"body\"><area unit=\"m2\">10</area><length unit=\"m\">2</length>" +
-                                             c + "</fuselage>")));
-        Probe wing(load_text(simple_aircraft(
-            "<tail_off name=\"wing\"><area unit=\"m2\">10</area><mac unit=\"m\">2</mac>"
-            "<left><aero_center unit=\"m\">0 -2 0</aero_center></left><right><aero_center unit=\"m\">0 2 0</aero_center></right>"
-            "<drag><constant>0</constant></drag><lift><constant>0</constant></lift>" +
-            (std::string(axis) == "pitch" ? c : "<pitch><constant>0</constant></pitch>" + c) + "</tail_off>")));
+        Probe body(load_text(aircraft_xml(
+            {.mass = probe_mass,
+             .components = "<fuselage name=\"body\"><area unit=\"m2\">10</area><length unit=\"m\">2</length>" + c +
+                           "</fuselage>"})));
+        Probe wing(load_text(aircraft_xml(
+            {.mass = probe_mass,
+             .components = "<tail_off name=\"wing\"><area unit=\"m2\">10</area><mac unit=\"m\">2</mac>"
+                           "<left><aero_center unit=\"m\">0 -2 0</aero_center></left>"
+                           "<right><aero_center unit=\"m\">0 2 0</aero_center></right>"
+                           "<drag><constant>0</constant></drag><lift><constant>0</constant></lift>" +
+                           (std::string(axis) == "pitch" ? c : "<pitch><constant>0</constant></pitch>" + c) +
+                           "</tail_off>"})));
         const int i = std::string(axis) == "roll" ? 0 : std::string(axis) == "pitch" ? 1 : 2;
         const double inertia[3] = {1000, 2000, 2500};
         for (Probe* p : {&body, &wing}) {
@@ -90,7 +95,7 @@ TEST_CASE("positive pitching, rolling and yawing coefficients raise the nose, dr
 TEST_CASE("each half-wing meets the air at V + omega x r: rolling right raises the right wing's angle of attack",
           "[aero]")
 {
-    Probe p(load_vehicle(c172_aero_file(), aero_registry()));
+    Probe p(load_vehicle(c172_aero_file()));
     const double rate = 0.3;
     p.fly(air_velocity(speed, 2 * deg), {rate, 0, 0});
     const double left = p.signal("aero/wing/left-alpha"), right = p.signal("aero/wing/right-alpha");
@@ -136,7 +141,7 @@ TEST_CASE("the C172 wing with its horizontal tail is stable in pitch about its c
 
 TEST_CASE("the fin is a lifting surface whose lift is the side force: v > 0 pushes it to -y, Cn_beta > 0", "[aero]")
 {
-    Probe p(load_vehicle(c172_aero_file(), aero_registry()));
+    Probe p(load_vehicle(c172_aero_file()));
     p.fly(air_velocity(speed, 0.0, 5 * deg));
     CHECK(p.signal("aero/vertical-tail/beta") == Approx(5 * deg));
     CHECK(p.signal("aero/vertical-tail/side-coefficient") < 0.0);
@@ -165,7 +170,7 @@ TEST_CASE("surfaces above the centre of mass give a dihedral effect (Cl_beta < 0
 
 TEST_CASE("downwash lowers the tail's angle of attack: alpha_h = alpha + i_h - 0.25 alpha (eq. 2.61 erratum)", "[aero]")
 {
-    Probe p(load_vehicle(c172_aero_file(), aero_registry()));
+    Probe p(load_vehicle(c172_aero_file()));
     for (double alpha_deg : {0.0, 4.0, 8.0}) {
         p.fly(air_velocity(speed, alpha_deg * deg));
         CHECK(p.signal("aero/horizontal-tail/downwash") == Approx(0.25 * alpha_deg * deg));
@@ -176,7 +181,7 @@ TEST_CASE("downwash lowers the tail's angle of attack: alpha_h = alpha + i_h - 0
 TEST_CASE("the incidence turns the tail, not the air: at alpha = 0 its lift is along -z and its drag along -x",
           "[aero]")
 {
-    Probe p(load_vehicle(c172_aero_file(), aero_registry()));
+    Probe p(load_vehicle(c172_aero_file()));
     p.fly(air_velocity(speed, 0.0));
     const double qs = p.qbar() * 2.0, mach = p.signal("velocity/mach");
     // α_h = −2.5°: C_L = −0.151, C_D = 0.0335 (midway between the −3° and −2° rows), times Prandtl–Glauert.
@@ -190,7 +195,7 @@ TEST_CASE("the incidence turns the tail, not the air: at alpha = 0 its lift is a
 
 TEST_CASE("control increments: flaps lift, elevator and trim pitch, ailerons roll, rudder yaws, with their signs", "[aero]")
 {
-    Probe p(load_vehicle(c172_aero_file(), aero_registry()));
+    Probe p(load_vehicle(c172_aero_file()));
     const double d = 10 * deg;
     p.fly(air_velocity(speed, 0.0));
     const double cl0 = p.signal("aero/wing/left-lift-coefficient");
@@ -244,8 +249,10 @@ TEST_CASE("ground effect scales lift and drag by factor tables of the height abo
 
 TEST_CASE("compressibility multiplies drag by 1/sqrt(1 - M^2), with M clamped at max_mach", "[aero]")
 {
-    Probe p(load_text(simple_aircraft("<fuselage name=\"body\"><area unit=\"m2\">1</area><drag><constant>0.1</constant>"
-                                      "</drag><compressibility max_mach=\"0.8\"/></fuselage>")));
+    Probe p(load_text(
+        aircraft_xml({.mass = probe_mass,
+                      .components = "<fuselage name=\"body\"><area unit=\"m2\">1</area><drag><constant>0.1</constant>"
+                                    "</drag><compressibility max_mach=\"0.8\"/></fuselage>"})));
     p.fly(air_velocity(10.0, 0.0));
     const double a = p.signal("atmosphere/speed-of-sound");
     for (double mach : {0.3, 0.7, 0.95}) {
@@ -260,9 +267,10 @@ TEST_CASE("a fuselage that makes drag alone pushes against its local air velocit
     // The same drag at an arm, once alone (no angles found: drag_loads) and once beside a zero lift
     // coefficient (the general path through T(alpha, beta) of eq. 2.59). The two must fly alike.
     const std::string arm = "<aero_center unit=\"m\">-3 1 0.5</aero_center><drag><constant>0.3</constant></drag>";
-    const auto alone = load_text(simple_aircraft("<fuselage name=\"body\"><area unit=\"m2\">2</area>" + arm + "</fuselage>"));
-    const auto general = load_text(simple_aircraft("<fuselage name=\"body\"><area unit=\"m2\">2</area>" + arm +
-                                                   "<lift><constant>0</constant></lift></fuselage>"));
+    const std::string body = "<fuselage name=\"body\"><area unit=\"m2\">2</area>" + arm;
+    const auto alone = load_text(aircraft_xml({.mass = probe_mass, .components = body + "</fuselage>"}));
+    const auto general = load_text(
+        aircraft_xml({.mass = probe_mass, .components = body + "<lift><constant>0</constant></lift></fuselage>"}));
     InitialConditions ic;
     ic.position.h = 1000.0;
     ic.vel_ned = air_velocity(speed, 8 * deg, -5 * deg);
@@ -299,11 +307,12 @@ namespace {
 // step's stages), flown level at 50 m/s and 2 degrees.
 std::shared_ptr<const Vehicle> elevator_tail()
 {
-    return load_text(simple_aircraft(
-        "<stabilizer name=\"tail\" type=\"horizontal\"><area unit=\"m2\">2</area>"
-        "<aero_center unit=\"m\">-4 0 0</aero_center><lift><derivative of=\"alpha\">4</derivative>"
-        "<derivative of=\"controls/elevator\">3</derivative></lift></stabilizer>",
-        "<signal name=\"controls/elevator\" unit=\"rad\"/>"));
+    return load_text(aircraft_xml(
+        {.mass = probe_mass,
+         .inputs = "<signal name=\"controls/elevator\" unit=\"rad\"/>",
+         .components = "<stabilizer name=\"tail\" type=\"horizontal\"><area unit=\"m2\">2</area>"
+                       "<aero_center unit=\"m\">-4 0 0</aero_center><lift><derivative of=\"alpha\">4</derivative>"
+                       "<derivative of=\"controls/elevator\">3</derivative></lift></stabilizer>"}));
 }
 InitialConditions tail_flight()
 {
@@ -329,7 +338,6 @@ TEST_CASE("a held elevator term follows an input set between steps", "[aero]")
     // input set between steps must be in the next step's stages: a flight that sets it mid-way ends
     // where one started afresh from that state with the new setting ends, to the bit.
     const auto vehicle = elevator_tail();
-    REQUIRE(vehicle->components[0]->held_count == 6);
     const SignalId elevator = *vehicle->signals.find("controls/elevator");
     const InitialConditions ic = tail_flight();
     Simulation a(vehicle, Environment{}, 0.01), b(vehicle, Environment{}, 0.01);
@@ -371,7 +379,7 @@ TEST_CASE("a restored snapshot carries the held terms: the flight goes on as the
 
 TEST_CASE("over the full range of alpha and beta the loads are finite and drag takes energy from the flow", "[aero]")
 {
-    Probe p(load_vehicle(c172_aero_file(), aero_registry()));
+    Probe p(load_vehicle(c172_aero_file()));
     for (double beta : {-30.0, 0.0, 30.0})
         for (double alpha = -180.0; alpha <= 180.0; alpha += 15.0) {
             INFO("alpha " << alpha << " beta " << beta);

@@ -1,17 +1,15 @@
-// Test helpers for the fixed-wing aerodynamic components: load a vehicle with them registered, put it
-// in a given flight state (body velocity relative to the air, body rates, height) and read its loads.
+// Test helpers for the fixed-wing aerodynamic components: the C172 data, a probe body to build on, and
+// a Probe that puts a vehicle in a given flight state (body velocity relative to the air, body rates,
+// height) and reads its loads.
 #pragma once
 
 #include "components/aero/aircraft_aerodynamics.h"
-#include "components/registry.h"
 #include "sim/simulation.h"
-#include "sim/vehicle.h"
+#include "model/vehicle.h"
+#include "test_kit.h"
 
 #include <catch2/catch.hpp>
 
-#include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -24,13 +22,6 @@ namespace kestrel::test {
 
 inline constexpr double deg = std::numbers::pi / 180.0;
 
-inline Registry aero_registry()
-{
-    Registry r;
-    register_builtin_components(r);
-    return r;
-}
-
 inline std::filesystem::path c172_aero_file() { return std::filesystem::path(KESTREL_SOURCE_DIR) / "tests/aero/c172_aero.xml"; }
 
 inline std::string read_text(const std::filesystem::path& p)
@@ -41,43 +32,9 @@ inline std::string read_text(const std::filesystem::path& p)
     return s.str();
 }
 
-// A folder of its own under the system temp folder, removed at the end.
-struct AeroTempDir {
-    std::filesystem::path path;
-    AeroTempDir()
-    {
-        static std::atomic<int> counter{0};
-        const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-        path = std::filesystem::temp_directory_path() /
-               ("kestrel-aero-" + std::to_string(stamp) + "-" + std::to_string(counter++));
-        std::filesystem::create_directories(path);
-    }
-    ~AeroTempDir()
-    {
-        std::error_code ec;
-        std::filesystem::remove_all(path, ec);
-    }
-    AeroTempDir(const AeroTempDir&) = delete;
-    AeroTempDir& operator=(const AeroTempDir&) = delete;
-};
-
-// Loads an aircraft given as text (written to a temporary file).
-inline std::shared_ptr<const Vehicle> load_text(const std::string& xml)
-{
-    AeroTempDir dir;
-    const auto file = dir.path / "aircraft.xml";
-    std::ofstream(file, std::ios::binary) << xml;
-    return load_vehicle(file, aero_registry());
-}
-
-// A 1000 kg body, centre of mass at O, diagonal inertia, with `components` (and `inputs`).
-inline std::string simple_aircraft(const std::string& components, const std::string& inputs = "")
-{
-    return "<?xml version=\"1.0\"?>\n<aircraft name=\"probe\">\n"
-           "<mass><total unit=\"kg\">1000</total><inertia unit=\"kg*m2\"><ixx>1000</ixx><iyy>2000</iyy>"
-           "<izz>2500</izz></inertia></mass>\n"
-           "<inputs>" + inputs + "</inputs>\n<components>\n" + components + "</components>\n</aircraft>\n";
-}
+// The probe body's <mass>: 1000 kg, centre of mass at O, diagonal inertia (for test::aircraft_xml).
+inline const std::string probe_mass = "<total unit=\"kg\">1000</total><inertia unit=\"kg*m2\"><ixx>1000</ixx>"
+                                      "<iyy>2000</iyy><izz>2500</izz></inertia>";
 
 // Body-axis air velocity of speed V at angle of attack α and sideslip β (eq. 2.48-2.49 inverted).
 inline Vec3 air_velocity(double v, double alpha, double beta = 0.0)
@@ -139,13 +96,5 @@ private:
     Simulation sim_;
     std::map<SignalId, double> inputs_;
 };
-
-// Line (1-based) of the first occurrence of `marker` in `text`.
-inline int line_of(const std::string& text, const std::string& marker)
-{
-    const auto at = text.find(marker);
-    REQUIRE(at != std::string::npos);
-    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
-}
 
 } // namespace kestrel::test

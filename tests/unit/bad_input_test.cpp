@@ -1,5 +1,7 @@
 // Every bad input under tests/bad_input/ must give exactly one located error line, exit code 1 and no CSV.
 // Each case folder is a copy of tests/bad_input/baseline/ with exactly one thing wrong (see its README.md).
+#include "test_kit.h"
+
 #include <catch2/catch.hpp>
 
 #include <sys/wait.h>
@@ -10,7 +12,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -135,38 +136,16 @@ std::vector<std::string> csv_files(const fs::path& dir)
     return out;
 }
 
-class TempDir {
-public:
-    TempDir()
-    {
-        std::random_device rd;
-        path_ = fs::temp_directory_path() /
-                ("kestrel_bad_input_" + std::to_string(::getpid()) + "_" + std::to_string(rd()));
-        fs::create_directories(path_);
-    }
-    ~TempDir()
-    {
-        std::error_code ec;
-        fs::remove_all(path_, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    const fs::path& path() const { return path_; }
-
-private:
-    fs::path path_;
-};
-
 } // namespace
 
 TEST_CASE("every bad input file gives one located error and no output", "[bad-input]")
 {
     const fs::path root = fs::weakly_canonical(fs::path(KESTREL_SOURCE_DIR) / "tests" / "bad_input");
-    TempDir temp;
+    const kestrel::test::TempDir temp("bad-input");
 
     SECTION("baseline: the good pair every case is made from runs")
     {
-        const fs::path work = temp.path() / "baseline";
+        const fs::path work = temp.path / "baseline";
         fs::create_directories(work);
         const int code = run_cli(root / "baseline" / "script.xml", work);
         INFO("stderr: " << read_all(work / "stderr.txt"));
@@ -179,7 +158,7 @@ TEST_CASE("every bad input file gives one located error and no output", "[bad-in
         {
             const fs::path dir = root / c.folder;
             REQUIRE(fs::is_directory(dir));
-            const fs::path work = temp.path() / c.folder;
+            const fs::path work = temp.path / c.folder;
             fs::create_directories(work);
 
             const int code = run_cli(dir / c.run, work);

@@ -2,7 +2,7 @@
 // it creeps less than 1 cm a minute and shakes less than 1 mm.
 #include "reference_data.h"
 #include "sim/simulation.h"
-#include "sim/trim.h"
+#include "trim/trim.h"
 
 #include <catch2/catch.hpp>
 

@@ -1,9 +1,9 @@
 // The bundled Cessna 172S against its handbook (../shared/reference/aircraft/c172s-poh.md): stall speeds,
 // climb, cruise, glide and takeoff, each measured the way the handbook's conditions define it.
 #include "script/runner.h"
-#include "sim/trim.h"
+#include "trim/trim.h"
 #include "reference_data.h"
-#include "temp_files.h"
+#include "test_kit.h"
 
 #include <catch2/catch.hpp>
 

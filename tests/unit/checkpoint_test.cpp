@@ -6,7 +6,7 @@
 #include "io/record_io.h"
 #include "script/checkpoint.h"
 #include "script/runner.h"
-#include "temp_files.h"
+#include "test_kit.h"
 #include "xml/error.h"
 
 #include <sys/wait.h>
@@ -17,7 +17,6 @@
 
 using namespace kestrel;
 using kestrel::test::TempDir;
-using kestrel::test::write_file;
 namespace fs = std::filesystem;
 
 namespace {
@@ -90,14 +89,12 @@ TEST_CASE("a resumed NASA brick run is bit-identical to the uninterrupted one", 
 TEST_CASE("a checkpoint holds the runner's progress: variables, pending delays, ramps, noise", "[checkpoint]")
 {
     TempDir dir("checkpoint-progress");
-    write_file(dir.path / "aircraft.xml", R"x(<?xml version="1.0"?>
-<aircraft name="noisy">
-  <mass><total unit="kg">10</total><inertia unit="kg*m2"><ixx>1</ixx><iyy>1</iyy><izz>1</izz></inertia></mass>
-  <inputs><signal name="test/u" unit=""/><signal name="test/v" unit=""/></inputs>
-  <components><sensor name="probe"><input>test/u</input><noise seed="3">0.1</noise></sensor></components>
-</aircraft>
-)x");
-    const auto script = write_file(dir.path / "script.xml", R"x(<?xml version="1.0"?>
+    dir.write("aircraft.xml",
+              test::aircraft_xml(
+                  {.name = "noisy",
+                   .inputs = R"(<signal name="test/u" unit=""/><signal name="test/v" unit=""/>)",
+                   .components = R"(<sensor name="probe"><input>test/u</input><noise seed="3">0.1</noise></sensor>)"}));
+    const auto script = dir.write("script.xml", R"x(<?xml version="1.0"?>
 <script name="progress">
   <aircraft file="aircraft.xml"/>
   <planet model="sphere" gravity="central" rotating="false"><gravitational_parameter unit="m3/s2">0</gravitational_parameter></planet>
@@ -166,7 +163,7 @@ TEST_CASE("a checkpoint of another script, or a damaged one, is refused with fil
     const std::string good = bytes(save.save_file);
 
     const auto refused = [&](const std::string& text, const std::string& expected, const fs::path& script) {
-        const auto file = write_file(dir.path / "bad.kcp", text);
+        const auto file = dir.write("bad.kcp", text);
         const Scenario target = load_scenario(script);
         Simulation sim(target.vehicle, target.environment, target.step);
         try {
@@ -191,7 +188,7 @@ TEST_CASE("a checkpoint of another script, or a damaged one, is refused with fil
     refused(wrong_size, "sim.x: expected 13 values, found 12", same);
 
     // Through the command line: exit 1 and the located message, no output written.
-    const auto file = write_file(dir.path / "bad.kcp", good.substr(0, 200));
+    const auto file = dir.write("bad.kcp", good.substr(0, 200));
     const std::string cmd = std::string("\"") + KESTREL_CLI + "\" run --resume \"" + file.string() + "\" --out \"" +
                             (dir.path / "cli").string() + "\" 2>\"" + (dir.path / "err.txt").string() + "\"";
     CHECK(WEXITSTATUS(std::system(cmd.c_str())) == 1);

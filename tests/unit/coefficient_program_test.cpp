@@ -155,12 +155,12 @@ TEST_CASE("terms of step-constant signals alone are held: summed when asked, reu
 
     const auto constant = [](SignalId id) { return id == 0; };
     const CoefficientProgram program(c, tables, constant);
-    REQUIRE(program.held_count() == 6);
-    CHECK(CoefficientProgram(c, tables).held_count() == 0); // no predicate, nothing held
+    REQUIRE(program.cache_count() == 6);
+    CHECK(CoefficientProgram(c, tables).cache_count() == 0); // no predicate, nothing held
     Coefficient alpha_only[6];
     alpha_only[0].terms = {table1(0, 0, CoefficientVariable::Kind::alpha)};
     alpha_only[2].terms = {damping};
-    CHECK(CoefficientProgram(alpha_only, tables, [](SignalId) { return true; }).held_count() == 0);
+    CHECK(CoefficientProgram(alpha_only, tables, [](SignalId) { return true; }).cache_count() == 0);
 
     std::vector<TableHint> hints(2, 0), hints_terms(2, 0);
     const auto terms = [&](const CoefficientInputs& in, int k) { return c[k].evaluate(in, tables, hints_terms.data()); };
@@ -169,7 +169,8 @@ TEST_CASE("terms of step-constant signals alone are held: summed when asked, reu
     in.alpha = 0.2;
     in.rate_hat[0] = 0.01;
     double held[6], out[6] = {};
-    program.add_to(in, tables, hints.data(), held, false, out);
+    program.fill_cache(signals, tables, hints.data(), held);
+    program.add_to(in, tables, hints.data(), held, out);
     CHECK(out[0] == Approx(terms(in, 0)).margin(1e-15));
     CHECK(out[2] == Approx(terms(in, 2)).margin(1e-15));
     CHECK(held[2] == Approx(3.0 * 0.1).margin(1e-15));
@@ -182,13 +183,14 @@ TEST_CASE("terms of step-constant signals alone are held: summed when asked, reu
     in.alpha = -0.1;
     in.rate_hat[0] = 0.02;
     double stage[6] = {};
-    program.add_to(in, tables, hints.data(), held, true, stage);
+    program.add_to(in, tables, hints.data(), held, stage);
     const double drag_alpha = 0.02 + (0.9 - 0.02) * 0.2; // alpha = -0.1 on [-0.5, 0]
     CHECK(stage[0] == Approx(drag_alpha + old_drag_elevator).margin(1e-15));
     CHECK(stage[2] == Approx(old_lift_elevator + 3.0 * 0.4 * -0.5 + -2.0 * 0.02).margin(1e-15));
-    // Asked afresh, it sums the new elevator's terms and stores them.
+    // Filled afresh, the cache holds the new elevator's terms.
     double fresh[6] = {};
-    program.add_to(in, tables, hints.data(), held, false, fresh);
+    program.fill_cache(signals, tables, hints.data(), held);
+    program.add_to(in, tables, hints.data(), held, fresh);
     CHECK(fresh[0] == Approx(terms(in, 0)).margin(1e-15));
     CHECK(fresh[2] == Approx(terms(in, 2)).margin(1e-15));
     CHECK(held[2] == Approx(3.0 * 0.4).margin(1e-15));

@@ -3,16 +3,15 @@
 #include "io/csv_read.h"
 #include "io/tolerance.h"
 #include "reference_data.h"
+#include "test_kit.h"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <limits>
-#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -21,29 +20,6 @@
 using namespace kestrel;
 
 namespace {
-
-// A file in the system temp directory with a unique name, removed when the object goes away.
-class TempFile {
-public:
-    explicit TempFile(const std::string& content, const std::string& suffix = ".csv")
-    {
-        static std::mt19937_64 rng{std::random_device{}()};
-        path_ = std::filesystem::temp_directory_path() /
-                ("kestrel_compare_test_" + std::to_string(rng()) + suffix);
-        std::ofstream(path_, std::ios::binary) << content;
-    }
-    ~TempFile()
-    {
-        std::error_code ec;
-        std::filesystem::remove(path_, ec);
-    }
-    TempFile(const TempFile&) = delete;
-    TempFile& operator=(const TempFile&) = delete;
-    std::string str() const { return path_.string(); }
-
-private:
-    std::filesystem::path path_;
-};
 
 // Builds CSV text: header "time,<names>", one row per time, values from f(column, t).
 template <class F>
@@ -124,8 +100,9 @@ TEST_CASE("csv_read parses scientific notation, CRLF line ends, spaces, quoted n
 
 TEST_CASE("csv_read reports a ragged row with file and line")
 {
-    TempFile f("time,a,b\n0,1,2\n1,2\n");
-    CHECK(error_of([&] { read_csv(f.str()); }) == f.str() + ":3: error: row has 2 fields but the header has 3");
+    const test::TempDir dir("compare");
+    const std::string f = dir.write("f.csv", "time,a,b\n0,1,2\n1,2\n").string();
+    CHECK(error_of([&] { read_csv(f); }) == f + ":3: error: row has 2 fields but the header has 3");
 }
 
 TEST_CASE("csv_read reports a non-numeric or empty field with file and line")
@@ -266,10 +243,13 @@ TEST_CASE("relative error is floored at rel_floor times the column's max |ref| n
 
 TEST_CASE("tolerance file parse errors carry file:line")
 {
-    TempFile good("# comment\n\neiPosition_ft_*   abs=0.05\nairDensity_slug_ft3 rel=5e-5  # trailing\n"
-                  "eulerAngle_deg_*  abs=0.02  angle\nnorm gePosition_ft_X gePosition_ft_Y gePosition_ft_Z  abs=0.05\n",
-                  ".tol");
-    const auto rules = read_tolerance_file(good.str());
+    const test::TempDir dir("compare");
+    const std::string good =
+        dir.write("good.tol",
+                  "# comment\n\neiPosition_ft_*   abs=0.05\nairDensity_slug_ft3 rel=5e-5  # trailing\n"
+                  "eulerAngle_deg_*  abs=0.02  angle\nnorm gePosition_ft_X gePosition_ft_Y gePosition_ft_Z  abs=0.05\n")
+            .string();
+    const auto rules = read_tolerance_file(good);
     REQUIRE(rules.size() == 4);
     CHECK(rules[0].abs == 0.05);
     CHECK_FALSE(rules[0].rel);
@@ -277,7 +257,7 @@ TEST_CASE("tolerance file parse errors carry file:line")
     CHECK(rules[2].angle);
     CHECK(rules[3].norm);
     CHECK(rules[3].patterns.size() == 3);
-    CHECK(rules[3].origin == good.str() + ":6");
+    CHECK(rules[3].origin == good + ":6");
 
     const std::vector<std::pair<std::string, std::string>> bad = {
         {"a abs=0.1\nb abs=x\n", ":2: error: bad abs tolerance 'x'"},
@@ -289,10 +269,10 @@ TEST_CASE("tolerance file parse errors carry file:line")
         {"a abs=1 abs=2\n", ":1: error: abs= given twice"},
     };
     for (const auto& [text, message] : bad) {
-        TempFile f(text, ".tol");
-        const std::string what = error_of([&] { read_tolerance_file(f.str()); });
+        const std::string f = dir.write("f.tol", text).string();
+        const std::string what = error_of([&] { read_tolerance_file(f); });
         INFO(what);
-        CHECK(what.rfind(f.str() + message, 0) == 0);
+        CHECK(what.rfind(f + message, 0) == 0);
     }
 }
 
@@ -319,45 +299,48 @@ TEST_CASE("compare rejects a non-increasing or missing time column with file:lin
 
 TEST_CASE("compare_main exits 0 within tolerance, 1 when a tolerance is broken, 2 on usage or file errors")
 {
-    TempFile ref("time,eiPosition_ft_X,eiPosition_ft_Y,only_ref\n0,0,0,0\n1,10,20,0\n2,20,40,0\n");
-    TempFile run("time,eiPosition_ft_X,eiPosition_ft_Y,only_run\n0,0,0,0\n2,20.02,40,0\n");
-    TempFile ragged("time,a\n0,1\n1\n");
-    TempFile tol("eiPosition_ft_* abs=0.05\n", ".tol");
-    TempFile bad_tol("eiPosition_ft_* abs=\n", ".tol");
+    const test::TempDir dir("compare");
+    const std::string ref =
+        dir.write("ref.csv", "time,eiPosition_ft_X,eiPosition_ft_Y,only_ref\n0,0,0,0\n1,10,20,0\n2,20,40,0\n").string();
+    const std::string run =
+        dir.write("run.csv", "time,eiPosition_ft_X,eiPosition_ft_Y,only_run\n0,0,0,0\n2,20.02,40,0\n").string();
+    const std::string ragged = dir.write("ragged.csv", "time,a\n0,1\n1\n").string();
+    const std::string tol = dir.write("tol.tol", "eiPosition_ft_* abs=0.05\n").string();
+    const std::string bad_tol = dir.write("bad_tol.tol", "eiPosition_ft_* abs=\n").string();
 
     std::string out, err;
-    CHECK(run_main({run.str(), ref.str(), "--tolerances", tol.str()}, &out, &err) == 0);
+    CHECK(run_main({run, ref, "--tolerances", tol}, &out, &err) == 0);
     CHECK(out.find("eiPosition_ft_X   max abs 2.000e-02   at t=2   max rel 1.00e-03   tol abs 0.05   ok") !=
           std::string::npos);
     CHECK(out.find("not compared: only_run (run only), only_ref (reference only)\n") != std::string::npos);
     CHECK(out.find("compare: 2 columns, 2 within tolerance, 0 failed\n") != std::string::npos);
     CHECK(err.empty());
 
-    CHECK(run_main({run.str(), ref.str(), "--abs", "eiPosition_ft_X=0.01"}, &out) == 1);
+    CHECK(run_main({run, ref, "--abs", "eiPosition_ft_X=0.01"}, &out) == 1);
     CHECK(out.find("FAIL") != std::string::npos);
     CHECK(out.find("compare: 2 columns, 0 within tolerance, 1 failed\n") != std::string::npos);
-    CHECK(run_main({run.str(), ref.str(), "--abs", "eiPosition_ft_X=0.01", "--rel=eiPosition_ft_X=2e-3"}) == 0);
-    CHECK(run_main({run.str(), ref.str(), "--abs", "eiPosition_ft_X=0.01", "--only-tolerated"}, &out) == 1);
+    CHECK(run_main({run, ref, "--abs", "eiPosition_ft_X=0.01", "--rel=eiPosition_ft_X=2e-3"}) == 0);
+    CHECK(run_main({run, ref, "--abs", "eiPosition_ft_X=0.01", "--only-tolerated"}, &out) == 1);
     CHECK(out.find("eiPosition_ft_Y") == std::string::npos);
 
     // A rule matching nothing: a warning, a failure only with --strict.
-    CHECK(run_main({run.str(), ref.str(), "--abs", "nothing_*=1"}, &out, &err) == 0);
+    CHECK(run_main({run, ref, "--abs", "nothing_*=1"}, &out, &err) == 0);
     CHECK(err.find("--abs nothing_*=1: warning: rule 'nothing_*' matches no column present in both files") !=
           std::string::npos);
-    CHECK(run_main({run.str(), ref.str(), "--abs", "nothing_*=1", "--strict"}) == 1);
-    CHECK(run_main({run.str(), ref.str(), "--abs", "only_ref=1", "--strict"}) == 1);
+    CHECK(run_main({run, ref, "--abs", "nothing_*=1", "--strict"}) == 1);
+    CHECK(run_main({run, ref, "--abs", "only_ref=1", "--strict"}) == 1);
 
-    CHECK(run_main({run.str()}, nullptr, &err) == 2);
+    CHECK(run_main({run}, nullptr, &err) == 2);
     CHECK(err.find("usage: kestrel compare") != std::string::npos);
-    CHECK(run_main({run.str(), ref.str(), "--bogus"}) == 2);
-    CHECK(run_main({run.str(), ref.str(), "--abs", "x"}) == 2);
-    CHECK(run_main({run.str(), ref.str(), "--time"}) == 2);
-    CHECK(run_main({run.str(), ref.str(), "--time", "t"}) == 2);
-    CHECK(run_main({ragged.str(), ref.str()}, nullptr, &err) == 2);
-    CHECK(err == ragged.str() + ":3: error: row has 1 fields but the header has 2\n");
-    CHECK(run_main({run.str(), ref.str(), "--tolerances", bad_tol.str()}, nullptr, &err) == 2);
-    CHECK(err.rfind(bad_tol.str() + ":1: error:", 0) == 0);
-    CHECK(run_main({run.str(), "/nonexistent/ref.csv"}) == 2);
+    CHECK(run_main({run, ref, "--bogus"}) == 2);
+    CHECK(run_main({run, ref, "--abs", "x"}) == 2);
+    CHECK(run_main({run, ref, "--time"}) == 2);
+    CHECK(run_main({run, ref, "--time", "t"}) == 2);
+    CHECK(run_main({ragged, ref}, nullptr, &err) == 2);
+    CHECK(err == ragged + ":3: error: row has 1 fields but the header has 2\n");
+    CHECK(run_main({run, ref, "--tolerances", bad_tol}, nullptr, &err) == 2);
+    CHECK(err.rfind(bad_tol + ":1: error:", 0) == 0);
+    CHECK(run_main({run, "/nonexistent/ref.csv"}) == 2);
 }
 
 TEST_CASE("compare_main --help prints the usage to out and returns 0")

@@ -4,28 +4,27 @@
 
 #include "components/controls/control_channel.h"
 #include "sim/simulation.h"
-#include "sim/vehicle.h"
-#include "temp_files.h"
+#include "model/vehicle.h"
+#include "test_kit.h"
 
 #include <numbers>
 #include <string>
 
 using namespace kestrel;
-using kestrel::test::TempDir;
+using namespace kestrel::test;
 
 namespace {
 
 constexpr double deg = std::numbers::pi / 180.0;
 
-std::string aircraft_xml(const std::string& components)
+std::string channel_aircraft(const std::string& components)
 {
-    return "<?xml version=\"1.0\"?>\n<aircraft name=\"channel test\">\n"
-           "  <mass><total unit=\"kg\">10</total><inertia unit=\"kg*m2\"><ixx>1</ixx><iyy>2</iyy><izz>2.5</izz>"
-           "</inertia></mass>\n"
-           "  <inputs>\n    <signal name=\"controls/elevator\" initial=\"0\"/>\n"
-           "    <signal name=\"controls/flaps\" initial=\"0\"/>\n  </inputs>\n"
-           "  <components>\n" +
-           components + "  </components>\n</aircraft>\n";
+    return aircraft_xml({.name = "channel test",
+                         .mass = "<total unit=\"kg\">10</total><inertia unit=\"kg*m2\"><ixx>1</ixx><iyy>2</iyy>"
+                                 "<izz>2.5</izz></inertia>",
+                         .inputs = "    <signal name=\"controls/elevator\" initial=\"0\"/>\n"
+                                   "    <signal name=\"controls/flaps\" initial=\"0\"/>",
+                         .components = components});
 }
 
 const std::string k_elevator =
@@ -40,13 +39,6 @@ const std::string k_elevator =
 const std::string k_tail = "    <aerodynamics name=\"tail\" axes=\"body\"><reference_area unit=\"m2\">2</reference_area>"
                            "<z><derivative of=\"surfaces/elevator\" unit=\"1/rad\">-0.5</derivative></z></aerodynamics>\n";
 
-std::shared_ptr<const Vehicle> load(const TempDir& dir, const std::string& xml)
-{
-    Registry r;
-    register_builtin_components(r);
-    return load_vehicle(kestrel::test::write_file(dir.path / "a.xml", xml), r);
-}
-
 SignalId id(const Vehicle& v, const char* name)
 {
     const auto s = v.signals.find(name);
@@ -54,24 +46,11 @@ SignalId id(const Vehicle& v, const char* name)
     return *s;
 }
 
-std::string load_error(const TempDir& dir, const std::string& xml)
-{
-    try {
-        load(dir, xml);
-    } catch (const LoadError& e) {
-        CHECK(e.line() > 0);
-        return e.what();
-    }
-    FAIL("no LoadError for a bad input");
-    return {};
-}
-
 } // namespace
 
 TEST_CASE("a control channel maps the stick through its table and clamps beyond the ends", "[controls]")
 {
-    TempDir dir("channel-map");
-    const auto v = load(dir, aircraft_xml(k_elevator));
+    const auto v = load_text(channel_aircraft(k_elevator));
     Simulation sim(v, Environment{}, 0.01);
     InitialConditions ic;
     ic.position.h = 1000.0;
@@ -97,8 +76,7 @@ TEST_CASE("a control channel maps the stick through its table and clamps beyond 
 TEST_CASE("an aerodynamic derivative of the deflection, declared after the channel, sees it in the same evaluation",
           "[controls][aero]")
 {
-    TempDir dir("channel-aero");
-    const auto v = load(dir, aircraft_xml(k_elevator + k_tail));
+    const auto v = load_text(channel_aircraft(k_elevator + k_tail));
     Simulation sim(v, Environment{}, 0.01);
     InitialConditions ic;
     ic.position.h = 1000.0;
@@ -117,54 +95,50 @@ TEST_CASE("an aerodynamic derivative of the deflection, declared after the chann
 
 TEST_CASE("bad control channels are located errors that name the element", "[controls][bad-input]")
 {
-    TempDir dir("channel-bad");
     const auto channel = [](const std::string& attrs, const std::string& of = "input") {
         return "    <control_channel name=\"elevator\" " + attrs + ">\n      <table><breakpoints of=\"" + of +
                "\">-1 1</breakpoints><values>-20 20</values></table>\n    </control_channel>\n";
     };
     SECTION("unknown input signal")
     {
-        const auto msg = load_error(
-            dir, aircraft_xml(channel("input=\"controls/elevatr\" output=\"surfaces/elevator\" unit=\"deg\"")));
-        CHECK_THAT(msg, Catch::Contains("<control_channel name=\"elevator\">") &&
-                            Catch::Contains("unknown signal 'controls/elevatr'") && Catch::Contains("controls/elevator"));
+        require_load_error(
+            channel_aircraft(channel("input=\"controls/elevatr\" output=\"surfaces/elevator\" unit=\"deg\"")),
+            {"<control_channel name=\"elevator\">", "unknown signal 'controls/elevatr'", "controls/elevator"});
     }
     SECTION("an output that clashes with an input, a core signal or another channel")
     {
-        auto msg = load_error(dir, aircraft_xml(channel("input=\"controls/elevator\" output=\"controls/flaps\"")));
-        CHECK_THAT(msg, Catch::Contains("<control_channel name=\"elevator\">") &&
-                            Catch::Contains("output 'controls/flaps' clashes") && Catch::Contains("input"));
-        msg = load_error(dir, aircraft_xml(channel("input=\"controls/elevator\" output=\"mass/total\"")));
-        CHECK_THAT(msg, Catch::Contains("output 'mass/total' clashes"));
-        msg = load_error(dir, aircraft_xml(k_elevator + "    <control_channel name=\"again\" input=\"controls/flaps\" "
-                                                        "output=\"surfaces/elevator\"><table><breakpoints of=\"input\">"
-                                                        "0 1</breakpoints><values>0 1</values></table>"
-                                                        "</control_channel>\n"));
-        CHECK_THAT(msg, Catch::Contains("<control_channel name=\"again\">") &&
-                            Catch::Contains("output 'surfaces/elevator' clashes"));
+        require_load_error(channel_aircraft(channel("input=\"controls/elevator\" output=\"controls/flaps\"")),
+                           {"<control_channel name=\"elevator\">", "output 'controls/flaps' clashes", "input"});
+        require_load_error(channel_aircraft(channel("input=\"controls/elevator\" output=\"mass/total\"")),
+                           {"output 'mass/total' clashes"});
+        require_load_error(channel_aircraft(k_elevator +
+                                            "    <control_channel name=\"again\" input=\"controls/flaps\" "
+                                            "output=\"surfaces/elevator\"><table><breakpoints of=\"input\">"
+                                            "0 1</breakpoints><values>0 1</values></table>"
+                                            "</control_channel>\n"),
+                           {"<control_channel name=\"again\">", "output 'surfaces/elevator' clashes"});
     }
     SECTION("a table with an unknown axis, or more than one")
     {
-        auto msg = load_error(
-            dir, aircraft_xml(channel("input=\"controls/elevator\" output=\"surfaces/elevator\" unit=\"deg\"", "alpha")));
-        CHECK_THAT(msg, Catch::Contains("<breakpoints>") && Catch::Contains("unknown table axis 'alpha'"));
-        msg = load_error(dir, aircraft_xml("    <control_channel name=\"elevator\" input=\"controls/elevator\" "
-                                           "output=\"surfaces/elevator\"><table><breakpoints of=\"input\">0 1"
-                                           "</breakpoints><breakpoints of=\"input\">0 1</breakpoints><values>0 1\n"
-                                           "0 1</values></table></control_channel>\n"));
-        CHECK_THAT(msg, Catch::Contains("<table>") && Catch::Contains("exactly one"));
+        require_load_error(
+            channel_aircraft(channel("input=\"controls/elevator\" output=\"surfaces/elevator\" unit=\"deg\"", "alpha")),
+            {"<breakpoints>", "unknown table axis 'alpha'"});
+        require_load_error(channel_aircraft("    <control_channel name=\"elevator\" input=\"controls/elevator\" "
+                                            "output=\"surfaces/elevator\"><table><breakpoints of=\"input\">0 1"
+                                            "</breakpoints><breakpoints of=\"input\">0 1</breakpoints><values>0 1\n"
+                                            "0 1</values></table></control_channel>\n"),
+                           {"<table>", "exactly one"});
     }
     SECTION("values in a unit of the wrong dimension")
     {
-        const auto msg = load_error(dir, aircraft_xml("    <control_channel name=\"elevator\" input=\"controls/elevator\" "
-                                                      "output=\"surfaces/elevator\" unit=\"deg\"><table><breakpoints "
-                                                      "of=\"input\">0 1</breakpoints><values unit=\"m\">0 1</values>"
-                                                      "</table></control_channel>\n"));
-        CHECK_THAT(msg, Catch::Contains("<values>") && Catch::Contains("expected a unit of angle"));
+        require_load_error(channel_aircraft("    <control_channel name=\"elevator\" input=\"controls/elevator\" "
+                                            "output=\"surfaces/elevator\" unit=\"deg\"><table><breakpoints "
+                                            "of=\"input\">0 1</breakpoints><values unit=\"m\">0 1</values>"
+                                            "</table></control_channel>\n"),
+                           {"<values>", "expected a unit of angle"});
     }
     SECTION("an aerodynamic term that reads the deflection above its channel")
     {
-        const auto msg = load_error(dir, aircraft_xml(k_tail + k_elevator));
-        CHECK_THAT(msg, Catch::Contains("unknown signal 'surfaces/elevator'"));
+        require_load_error(channel_aircraft(k_tail + k_elevator), {"unknown signal 'surfaces/elevator'"});
     }
 }

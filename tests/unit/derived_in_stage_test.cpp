@@ -1,7 +1,7 @@
 // A component may read derived signals (attitude, climb rate, calibrated airspeed): the simulation then
 // computes them at every evaluation, so the component never sees a stale value.
 #include "sim/simulation.h"
-#include "temp_files.h"
+#include "test_kit.h"
 
 #include <catch2/catch.hpp>
 
@@ -11,20 +11,15 @@ using namespace kestrel;
 
 TEST_CASE("a component reading the pitch attitude sees it fresh at every evaluation", "[derived]")
 {
-    test::TempDir dir("derived");
     // A drag-free body whose x force is 1000 N per radian of pitch attitude.
-    const auto path = test::write_file(dir.path / "body.xml", R"(<?xml version="1.0"?>
-<aircraft name="pitch reader">
-  <mass><total unit="kg">100</total><inertia unit="kg*m2"><ixx>10</ixx><iyy>10</iyy><izz>10</izz></inertia></mass>
-  <components>
-    <aerodynamics name="probe" axes="body">
+    auto vehicle = test::load_text(test::aircraft_xml(
+        {.name = "pitch reader",
+         .mass =
+             R"(<total unit="kg">100</total><inertia unit="kg*m2"><ixx>10</ixx><iyy>10</iyy><izz>10</izz></inertia>)",
+         .components = R"(    <aerodynamics name="probe" axes="body">
       <reference_area unit="m2">1</reference_area>
       <x><derivative of="attitude/pitch" unit="1/rad">1</derivative></x>
-    </aerodynamics>
-  </components>
-</aircraft>
-)");
-    auto vehicle = load_vehicle(path);
+    </aerodynamics>)"}));
     REQUIRE(vehicle->derived_in_stage);
     Environment env;
     Simulation sim(vehicle, env, 0.01);

@@ -10,66 +10,37 @@
 #include "script/runner.h"
 #include "script/scenario.h"
 #include "sim/simulation.h"
-#include "sim/vehicle.h"
+#include "model/vehicle.h"
+#include "test_kit.h"
 
 #include <Eigen/Dense>
 
-#include <atomic>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <limits>
 #include <numbers>
 #include <string>
 
 using namespace kestrel;
-namespace fs = std::filesystem;
+using namespace kestrel::test;
 
 namespace {
 
 constexpr double deg = std::numbers::pi / 180.0;
 constexpr double ft = 0.3048;
 
-// A folder of its own under the system temp folder, removed with everything in it at the end.
-struct TempDir {
-    fs::path path;
-    explicit TempDir(const std::string& tag)
-    {
-        static std::atomic<int> counter{0};
-        const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-        path = fs::temp_directory_path() /
-               ("kestrel-dyn-" + tag + "-" + std::to_string(stamp) + "-" + std::to_string(counter++));
-        fs::create_directories(path);
-    }
-    ~TempDir()
-    {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-};
-
-fs::path write_file(const fs::path& path, const std::string& text)
+// The test body's <mass> (SI), its centre of mass at `cm` from the reference point.
+std::string body_mass(const Vec3& cm)
 {
-    std::ofstream(path, std::ios::binary) << text;
-    return path;
-}
-
-// An aircraft with the test body's mass properties (SI), its centre of mass at `cm` from the reference
-// point, and `extra` (inputs, components) appended.
-std::string body_xml(const Vec3& cm, const std::string& extra = "")
-{
-    return "<?xml version=\"1.0\"?>\n<aircraft name=\"test body\">\n  <mass>\n    <total unit=\"kg\">50</total>\n"
-           "    <center_of_mass unit=\"m\">" +
-           std::to_string(cm.x()) + " " + std::to_string(cm.y()) + " " + std::to_string(cm.z()) +
+    return "<total unit=\"kg\">50</total><center_of_mass unit=\"m\">" + std::to_string(cm.x()) + " " +
+           std::to_string(cm.y()) + " " + std::to_string(cm.z()) +
            "</center_of_mass>\n"
            "    <inertia unit=\"kg*m2\"><ixx>4</ixx><iyy>6</iyy><izz>7</izz><ixy>0.5</ixy><ixz>-0.3</ixz>"
-           "<iyz>0.2</iyz></inertia>\n  </mass>\n" +
-           extra + "</aircraft>\n";
+           "<iyz>0.2</iyz></inertia>";
 }
 
-// The inertia tensor about the centre of mass the XML above describes (products carried positive).
+// The inertia tensor about the centre of mass that body_mass describes (products carried positive).
 Mat3 body_inertia()
 {
     Mat3 i;
@@ -86,10 +57,9 @@ TEST_CASE("a body with its centre of mass off the reference point moves its cent
           "described about its centre of mass",
           "[dynamics][cm]")
 {
-    TempDir dir("cm");
     const Vec3 r_cm(0.3, -0.2, 0.1);
-    const auto about_cm = load_vehicle(write_file(dir.path / "a.xml", body_xml(Vec3::Zero())));
-    const auto offset = load_vehicle(write_file(dir.path / "b.xml", body_xml(r_cm)));
+    const auto about_cm = load_text(aircraft_xml({.name = "test body", .mass = body_mass(Vec3::Zero())}));
+    const auto offset = load_text(aircraft_xml({.name = "test body", .mass = body_mass(r_cm)}));
 
     Environment env; // WGS-84: J2 gravity, rotating Earth; no aerodynamics on the body
     const Planet& planet = env.planet;
@@ -157,7 +127,6 @@ TEST_CASE("a body with its centre of mass off the reference point moves its cent
 TEST_CASE("a torque-free asymmetric body keeps its angular momentum and kinetic energy to 1e-9 relative over 30 s",
           "[dynamics][torque-free]")
 {
-    TempDir dir("free");
     // A sphere planet with no gravity and no rotation: ECEF is inertial and nothing acts on the body.
     Environment env;
     env.planet = make_ellipsoid(6378137.0, 0.0, 0.0, 0.0, 0.0, GravityModel::central);
@@ -165,7 +134,7 @@ TEST_CASE("a torque-free asymmetric body keeps its angular momentum and kinetic 
 
     const auto cm = GENERATE(as<Vec3>{}, Vec3(0, 0, 0), Vec3(0.3, -0.2, 0.1));
     const double dt = GENERATE(0.01, 0.005);
-    const auto vehicle = load_vehicle(write_file(dir.path / "free.xml", body_xml(cm)));
+    const auto vehicle = load_text(aircraft_xml({.name = "test body", .mass = body_mass(cm)}));
     Simulation sim(vehicle, env, dt);
     InitialConditions ic;
     ic.position = {0.2, -0.4, 1000.0};
@@ -211,8 +180,7 @@ TEST_CASE("a torque-free asymmetric body keeps its angular momentum and kinetic 
 TEST_CASE("the attitude quaternion keeps unit norm to 1e-12 at every step of a tumbling fall over a rotating Earth",
           "[dynamics][quaternion]")
 {
-    TempDir dir("norm");
-    const auto vehicle = load_vehicle(write_file(dir.path / "q.xml", body_xml(Vec3(0.3, -0.2, 0.1))));
+    const auto vehicle = load_text(aircraft_xml({.name = "test body", .mass = body_mass(Vec3(0.3, -0.2, 0.1))}));
     Simulation sim(vehicle, Environment{}, 0.01);
     InitialConditions ic;
     ic.position = {-20 * deg, 100 * deg, 5000.0};
@@ -231,12 +199,11 @@ TEST_CASE("the attitude quaternion keeps unit norm to 1e-12 at every step of a t
 
 TEST_CASE("steady wind: aerodynamics sees the air-relative velocity and drag points along it", "[dynamics][wind]")
 {
-    TempDir dir("wind");
-    const auto vehicle = load_vehicle(write_file(
-        dir.path / "drag.xml",
-        body_xml(Vec3::Zero(), "  <components><aerodynamics name=\"body\" axes=\"wind\">"
-                               "<reference_area unit=\"m2\">1</reference_area><drag><constant>0.5</constant></drag>"
-                               "</aerodynamics></components>\n")));
+    const auto vehicle = load_text(aircraft_xml(
+        {.name = "test body",
+         .mass = body_mass(Vec3::Zero()),
+         .components = "<aerodynamics name=\"body\" axes=\"wind\"><reference_area unit=\"m2\">1</reference_area>"
+                       "<drag><constant>0.5</constant></drag></aerodynamics>"}));
     const CoreSignals& cs = vehicle->core;
     Environment env;
     const Vec3 wind_ned(8.0, -6.0, 0.0); // 10 m/s toward the north-north-west
@@ -282,13 +249,12 @@ TEST_CASE("steady wind: aerodynamics sees the air-relative velocity and drag poi
 
 TEST_CASE("a sphere with drag reaches the terminal velocity sqrt(2 m g / (rho S C_D))", "[dynamics][terminal]")
 {
-    TempDir dir("terminal");
-    const auto vehicle = load_vehicle(write_file(
-        dir.path / "ball.xml",
-        "<aircraft name=\"ball\"><mass><total unit=\"kg\">1</total><inertia unit=\"kg*m2\"><ixx>0.1</ixx>"
-        "<iyy>0.1</iyy><izz>0.1</izz></inertia></mass><components><aerodynamics name=\"ball\">"
-        "<reference_area unit=\"m2\">0.5</reference_area><drag><constant>0.5</constant></drag></aerodynamics>"
-        "</components></aircraft>"));
+    const auto vehicle = load_text(aircraft_xml(
+        {.name = "ball",
+         .mass =
+             "<total unit=\"kg\">1</total><inertia unit=\"kg*m2\"><ixx>0.1</ixx><iyy>0.1</iyy><izz>0.1</izz></inertia>",
+         .components = "<aerodynamics name=\"ball\"><reference_area unit=\"m2\">0.5</reference_area>"
+                       "<drag><constant>0.5</constant></drag></aerodynamics>"}));
     const CoreSignals& cs = vehicle->core;
     Environment env; // non-rotating sphere: no centrifugal term, so g is the gravitation
     env.planet = make_sphere(6371007.1809, 0.0, 3.986004418e14, GravityModel::central);
@@ -313,7 +279,7 @@ TEST_CASE("a sphere with drag reaches the terminal velocity sqrt(2 m g / (rho S 
 TEST_CASE("NASA check cases 4 and 5: case 4 ends at 16231.31 ft and Earth rotation alone moves case 5 by 45.1 ft",
           "[dynamics][nasa]")
 {
-    TempDir dir("nasa");
+    const TempDir dir("nasa"); // the runs write their outputs
     double end_height[2] = {0, 0};
     for (int k = 0; k < 2; ++k) {
         const auto script = test::source_dir() / "scripts" / "nasa" / (k == 0 ? "atmos_04.xml" : "atmos_05.xml");
@@ -333,13 +299,13 @@ TEST_CASE("NASA check cases 4 and 5: case 4 ends at 16231.31 ft and Earth rotati
 TEST_CASE("a state that goes non-finite stops the run with a message naming it, and the bad step is not applied",
           "[dynamics][non-finite]")
 {
-    TempDir dir("nan");
-    const auto vehicle = load_vehicle(write_file(
-        dir.path / "nan.xml",
-        body_xml(Vec3::Zero(), "  <inputs><signal name=\"test/x\" unit=\"\" initial=\"0\"/></inputs>\n"
-                               "  <components><aerodynamics name=\"body\"><reference_area unit=\"m2\">1</reference_area>"
-                               "<drag><constant>0.3</constant><derivative of=\"test/x\">1</derivative></drag>"
-                               "</aerodynamics></components>\n")));
+    const auto vehicle = load_text(aircraft_xml(
+        {.name = "test body",
+         .mass = body_mass(Vec3::Zero()),
+         .inputs = "<signal name=\"test/x\" unit=\"\" initial=\"0\"/>",
+         .components =
+             "<aerodynamics name=\"body\"><reference_area unit=\"m2\">1</reference_area>"
+             "<drag><constant>0.3</constant><derivative of=\"test/x\">1</derivative></drag></aerodynamics>"}));
     const auto x = vehicle->signals.find("test/x");
     REQUIRE(x);
     Simulation sim(vehicle, Environment{}, 0.01);

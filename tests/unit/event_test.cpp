@@ -4,7 +4,7 @@
 #include "script/event_reader.h"
 #include "script/runner.h"
 #include "reference_data.h"
-#include "temp_files.h"
+#include "test_kit.h"
 
 #include <catch2/catch.hpp>
 
@@ -13,20 +13,13 @@
 
 using namespace kestrel;
 using kestrel::test::TempDir;
-using kestrel::test::write_file;
 
 namespace {
 
-const char* const aircraft_xml = R"x(<?xml version="1.0"?>
-<aircraft name="event test body">
-  <mass><total unit="kg">10</total><inertia unit="kg*m2"><ixx>1</ixx><iyy>1</iyy><izz>1</izz></inertia></mass>
-  <inputs>
-    <signal name="test/u" unit=""/>
+const std::string body_xml =
+    test::aircraft_xml({.name = "event test body", .inputs = R"(    <signal name="test/u" unit=""/>
     <signal name="test/count" unit=""/>
-    <signal name="test/speed" unit="m/s"/>
-  </inputs>
-</aircraft>
-)x";
+    <signal name="test/speed" unit="m/s"/>)"});
 
 // A script around `body` (events and the like), writing test/u, test/count and test/speed every step.
 std::string script(const std::string& body, const std::string& end = "3 s")
@@ -67,8 +60,8 @@ struct Flown {
 Flown fly(const std::string& body, const std::string& end = "3 s")
 {
     TempDir dir("events");
-    write_file(dir.path / "aircraft.xml", aircraft_xml);
-    const auto path = write_file(dir.path / "script.xml", script(body, end));
+    dir.write("aircraft.xml", body_xml);
+    const auto path = dir.write("script.xml", script(body, end));
     const Scenario s = load_scenario(path);
     std::ostringstream log;
     Flown f;
@@ -81,8 +74,8 @@ Flown fly(const std::string& body, const std::string& end = "3 s")
 std::string load_error(const std::string& body)
 {
     TempDir dir("events-bad");
-    write_file(dir.path / "aircraft.xml", aircraft_xml);
-    const auto path = write_file(dir.path / "script.xml", script(body));
+    dir.write("aircraft.xml", body_xml);
+    const auto path = dir.write("script.xml", script(body));
     try {
         load_scenario(path);
     } catch (const LoadError& e) {
@@ -179,13 +172,14 @@ TEST_CASE("bad conditions and actions are located load errors", "[events]")
 TEST_CASE("a <trim> action trims from where the aircraft is and the run goes on from the trimmed state", "[events]")
 {
     TempDir dir("events-trim");
-    const auto path = write_file(dir.path / "script.xml", std::string(R"x(<?xml version="1.0"?>
+    const auto path = dir.write("script.xml", std::string(R"x(<?xml version="1.0"?>
 <script name="trim in flight">
-  <aircraft file=")x") + (test::source_dir() / "aircraft/c172/c172.xml").string() + R"x("/>
+  <aircraft file=")x") + (test::source_dir() / "aircraft/c172/c172.xml").string() +
+                                                  R"x("/>
   <initial>
     <height unit="ft">3000</height><true_airspeed unit="kt">100</true_airspeed>
     <attitude unit="deg"><yaw>90</yaw></attitude>
-    <state name="propulsion/engine/shaft-speed" unit="rpm">2300</state>
+    <state name="propulsion/crankshaft/speed" unit="rpm">2300</state>
   </initial>
   <run step="0.01 s" end="20 s"/>
   <event time="0 s"><set signal="controls/throttle" value="0.6"/><set signal="autopilot/wing-leveler" value="1"/></event>
@@ -218,15 +212,13 @@ TEST_CASE("a <trim> action trims from where the aircraft is and the run goes on 
 TEST_CASE("the script's random seed sets every noise source: the same seed repeats a run bit for bit", "[events]")
 {
     TempDir dir("events-seed");
-    write_file(dir.path / "aircraft.xml", R"x(<?xml version="1.0"?>
-<aircraft name="noisy">
-  <mass><total unit="kg">10</total><inertia unit="kg*m2"><ixx>1</ixx><iyy>1</iyy><izz>1</izz></inertia></mass>
-  <inputs><signal name="test/u" unit=""/></inputs>
-  <components><sensor name="probe"><input>test/u</input><noise seed="3">0.1</noise></sensor></components>
-</aircraft>
-)x");
+    dir.write("aircraft.xml",
+              test::aircraft_xml(
+                  {.name = "noisy",
+                   .inputs = R"(<signal name="test/u" unit=""/>)",
+                   .components = R"(<sensor name="probe"><input>test/u</input><noise seed="3">0.1</noise></sensor>)"}));
     auto run = [&](const char* seed) {
-        const auto path = write_file(dir.path / "script.xml", std::string(R"x(<?xml version="1.0"?>
+        const auto path = dir.write("script.xml", std::string(R"x(<?xml version="1.0"?>
 <script name="seeded">
   <aircraft file="aircraft.xml"/>
   <planet model="sphere" gravity="central" rotating="false"><gravitational_parameter unit="m3/s2">0</gravitational_parameter></planet>

@@ -46,20 +46,15 @@ TEST_CASE("an attitude-hold loop reads the pitch attitude fresh at every evaluat
 TEST_CASE("bad control-system inputs are located errors that name the element", "[fcs][bad-input]")
 {
     const auto expect = [](const std::string& components, const std::string& element, const std::string& text) {
-        const LoadError e = load_error(components);
-        INFO(e.what());
+        const LoadError e = test::require_load_error(fcs_aircraft(components), {text});
         CHECK(e.line() > 0);
         CHECK(e.element().find(element) != std::string::npos);
-        CHECK(e.message().find(text) != std::string::npos);
     };
     expect("<pid name=\"p\"><kp>1</kp></pid>", "<pid name=\"p\">", "missing required element <input>");
     expect("<gain name=\"g\"><input>test/nope</input><gain>1</gain></gain>", "<gain name=\"g\">/<input>",
            "unknown signal 'test/nope'");
     expect("<sum name=\"s\"><input>test/u</input><input>fcs/s</input></sum>", "<sum name=\"s\">/<input>",
            "reads its own output 'fcs/s': an algebraic loop; put a <unit_delay>");
-    expect("<gain name=\"a\"><input>fcs/b</input><gain>1</gain></gain>\n<gain name=\"b\"><input>test/u</input>"
-           "<gain>2</gain></gain>",
-           "<gain name=\"a\">/<input>", "is the output of <gain name=\"b\"> on line");
     expect("<lag name=\"l\"><input>test/u</input><time_constant>0</time_constant></lag>", "<lag name=\"l\">/<time_constant>",
            "must be positive");
     expect("<washout name=\"w\"><input>test/u</input><time_constant>-1</time_constant></washout>", "<washout name=\"w\">",
@@ -81,6 +76,21 @@ TEST_CASE("bad control-system inputs are located errors that name the element", 
            "at least two <case>");
     expect("<sensor name=\"s\"><input>test/u</input><noise seed=\"-4\">1</noise></sensor>", "<sensor name=\"s\">/<noise>",
            "attribute 'seed'");
+
+    // The hint that names a component declared below reads the aircraft again by its path: a text has
+    // none (XmlDocument::from_text), so this case is a file.
+    const test::TempDir dir("fcs-below");
+    const auto file = dir.write("fcs.xml", fcs_aircraft("<gain name=\"a\"><input>fcs/b</input><gain>1</gain></gain>\n"
+                                                        "<gain name=\"b\"><input>test/u</input><gain>2</gain></gain>"));
+    try {
+        load_vehicle(file);
+        FAIL("the vehicle loaded, but it should not have");
+    } catch (const LoadError& e) {
+        INFO(e.what());
+        CHECK(e.line() > 0);
+        CHECK(e.element().find("<gain name=\"a\">/<input>") != std::string::npos);
+        CHECK(e.message().find("is the output of <gain name=\"b\"> on line") != std::string::npos);
+    }
 }
 
 TEST_CASE("every example in schemas/fcs.md loads, in order, as one components list and flies", "[fcs][schema]")

@@ -1,16 +1,16 @@
 // Shared by the control-system tests: a small vehicle with the input test/u and the components under
-// test, flown by a Simulation at dt = 0.01 s, and helpers to read its signals and discrete states.
+// test, loaded from text and flown by a Simulation at dt = 0.01 s, and helpers to read its signals and
+// discrete states.
 #pragma once
 
 #include <catch2/catch.hpp>
 
 #include "components/fcs/fcs.h"
 #include "sim/simulation.h"
-#include "sim/vehicle.h"
+#include "model/vehicle.h"
+#include "test_kit.h"
 
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -23,55 +23,20 @@ namespace fs = std::filesystem;
 
 inline constexpr double dt = 0.01;
 
-struct TempDir {
-    fs::path path;
-    TempDir()
-    {
-        static std::atomic<int> counter{0};
-        const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-        path = fs::temp_directory_path() / ("kestrel-fcs-" + std::to_string(stamp) + "-" + std::to_string(counter++));
-        fs::create_directories(path);
-    }
-    ~TempDir()
-    {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-};
-
-inline const Registry& registry()
+// The small vehicle: 10 kg, the input test/u (plus `inputs`) and `components`.
+inline std::string fcs_aircraft(const std::string& components, const std::string& inputs = "")
 {
-    static const Registry r = [] {
-        Registry reg;
-        register_builtin_components(reg);
-        if (!reg.find("gain")) // until builtin.cpp registers them itself
-            register_fcs_components(reg);
-        return reg;
-    }();
-    return r;
-}
-
-// A small vehicle with the input test/u (plus `inputs`) and `components`, written to a file and loaded.
-inline std::shared_ptr<const Vehicle> load(const TempDir& dir, const std::string& components, const std::string& inputs = "")
-{
-    const std::string xml = "<?xml version=\"1.0\"?>\n<aircraft name=\"fcs test\">\n"
-                            "  <mass><total unit=\"kg\">10</total><center_of_mass unit=\"m\">0 0 0</center_of_mass>\n"
-                            "    <inertia unit=\"kg*m2\"><ixx>1</ixx><iyy>1</iyy><izz>1</izz></inertia></mass>\n"
-                            "  <inputs><signal name=\"test/u\"/>" + inputs + "</inputs>\n"
-                            "  <components>\n" + components + "\n  </components>\n</aircraft>\n";
-    const fs::path file = dir.path / "fcs.xml";
-    std::ofstream(file, std::ios::binary) << xml;
-    return load_vehicle(file, registry());
+    return test::aircraft_xml(
+        {.name = "fcs test", .inputs = "<signal name=\"test/u\"/>" + inputs, .components = components});
 }
 
 struct Rig {
-    TempDir dir;
     std::shared_ptr<const Vehicle> vehicle;
     std::unique_ptr<Simulation> sim;
 
     explicit Rig(const std::string& components, const std::string& inputs = "", const Vec3& vel_ned = Vec3::Zero())
     {
-        vehicle = load(dir, components, inputs);
+        vehicle = test::load_text(fcs_aircraft(components, inputs));
         sim = std::make_unique<Simulation>(vehicle, Environment{}, dt);
         InitialConditions ic;
         ic.position.h = 10000.0;
@@ -94,18 +59,6 @@ struct Rig {
         return sim->discrete_state()[static_cast<std::size_t>(it - names.begin())];
     }
 };
-
-inline LoadError load_error(const std::string& components, const std::string& inputs = "")
-{
-    TempDir dir;
-    try {
-        load(dir, components, inputs);
-    } catch (const LoadError& e) {
-        return e;
-    }
-    FAIL("the vehicle loaded, but it should not have");
-    return LoadError("", 0, "", "");
-}
 
 // Steps `n` times and returns the largest |y(t_k) − expected(t_k)| over the samples k = 0..n.
 template <class F>

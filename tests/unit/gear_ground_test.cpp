@@ -83,10 +83,9 @@ Environment sloped(double downhill_deg)
 
 TEST_CASE("parked with brakes on a 2 deg slope the aircraft creeps < 1 cm/min and shakes < 1 mm", "[gear][rest]")
 {
-    GearTempDir dir;
     BoxOptions braked;
     braked.brake_initial = "1";
-    const auto v = load_box(dir, box_xml(braked));
+    const auto v = load_text(box_xml(braked));
     for (const double downhill : {0.0, 90.0, 225.0}) { // nose downhill, right wing downhill, tail-left downhill
         for (const double dt : {0.01, 0.005}) {
             INFO("downhill " << downhill << " deg, step " << dt << " s");
@@ -107,7 +106,6 @@ TEST_CASE("parked with brakes on a 2 deg slope the aircraft creeps < 1 cm/min an
 
 TEST_CASE("parked in a 15 kt crosswind that pushes it sideways the aircraft creeps < 1 cm/min", "[gear][rest]")
 {
-    GearTempDir dir;
     BoxOptions opts;
     opts.brake_initial = "1";
     // A constant side-force coefficient on a 10 m² side: q·S·C_Y ≈ 360 N toward the left in 15 kt,
@@ -115,7 +113,7 @@ TEST_CASE("parked in a 15 kt crosswind that pushes it sideways the aircraft cree
     opts.components_before = "    <aerodynamics name=\"side\" axes=\"body\"><reference_area unit=\"m2\">10</reference_area>"
                              "<reference_point unit=\"m\">-0.5 0 -0.8</reference_point><y><constant>-1.0</constant></y>"
                              "</aerodynamics>\n";
-    const auto v = load_box(dir, box_xml(opts));
+    const auto v = load_text(box_xml(opts));
     Environment env = sloped(0.0);
     env.wind = Wind::steady(Wind::from_direction(15.0 * knot, 90.0 * gear_deg)); // from the right
     Simulation sim(v, env, 0.01);
@@ -133,8 +131,7 @@ TEST_CASE("parked in a 15 kt crosswind that pushes it sideways the aircraft cree
 TEST_CASE("unbraked on level ground it stands still, and on a 2 deg slope it rolls at g·(sin θ − μ_roll·cos θ)",
           "[gear][rest]")
 {
-    GearTempDir dir;
-    const auto v = load_box(dir, box_xml());
+    const auto v = load_text(box_xml());
     {
         Simulation sim(v, Environment{}, 0.01);
         sim.reset(on_ground());
@@ -159,7 +156,7 @@ TEST_CASE("unbraked on level ground it stands still, and on a 2 deg slope it rol
     // <rolling_factor> scales the surface's rolling coefficient.
     BoxOptions doubled;
     doubled.every_wheel = "<rolling_factor>2</rolling_factor>";
-    const auto v2 = load_box(dir, box_xml(doubled), "doubled.xml");
+    const auto v2 = load_text(box_xml(doubled));
     Simulation sim2(v2, env, 0.01);
     sim2.reset(on_ground());
     run_until(sim2, 10.0);
@@ -171,10 +168,9 @@ TEST_CASE("unbraked on level ground it stands still, and on a 2 deg slope it rol
 
 TEST_CASE("on ice a braked aircraft holds on a 2 deg slope but slides down a 10 deg one", "[gear][rest]")
 {
-    GearTempDir dir;
     BoxOptions braked;
     braked.brake_initial = "1";
-    const auto v = load_box(dir, box_xml(braked));
+    const auto v = load_text(box_xml(braked));
     Environment env = sloped(0.0);
     env.ground.surface = *find_surface("ice"); // μ_s 0.10: tan 2° = 0.035 holds, tan 10° = 0.176 does not
     Simulation held(v, env, 0.01);
@@ -191,10 +187,9 @@ TEST_CASE("on ice a braked aircraft holds on a 2 deg slope but slides down a 10 
 
 TEST_CASE("braking from 10 m/s stops within the distances friction allows, and it then stays put", "[gear]")
 {
-    GearTempDir dir;
     BoxOptions braked;
     braked.brake_initial = "1";
-    const auto v = load_box(dir, box_xml(braked));
+    const auto v = load_text(box_xml(braked));
     Environment env;
     Simulation sim(v, env, 0.01);
     auto ic = on_ground();
@@ -219,8 +214,7 @@ TEST_CASE("braking from 10 m/s stops within the distances friction allows, and i
 
 TEST_CASE("a steered nose wheel turns the aircraft at the kinematic yaw rate V·tan(δ)/wheelbase", "[gear]")
 {
-    GearTempDir dir;
-    const auto v = load_box(dir, box_xml());
+    const auto v = load_text(box_xml());
     Simulation sim(v, Environment{}, 0.01);
     auto ic = on_ground();
     ic.vel_ned = Vec3(5.0, 0.0, 0.0);
@@ -236,8 +230,7 @@ TEST_CASE("a steered nose wheel turns the aircraft at the kinematic yaw rate V·
 
 TEST_CASE("a 3 m/s sink-rate touchdown gives bounded forces and no non-finite value", "[gear]")
 {
-    GearTempDir dir;
-    const auto v = load_box(dir, box_xml());
+    const auto v = load_text(box_xml());
     double peaks[2] = {0.0, 0.0}, deepest[2] = {0.0, 0.0};
     int i = 0;
     for (const double dt : {0.01, 0.005}) {
@@ -286,8 +279,7 @@ TEST_CASE("a 3 m/s sink-rate touchdown gives bounded forces and no non-finite va
 TEST_CASE("the parked aircraft's modes lie inside RK4's stability region at steps up to 0.01 s and beyond",
           "[gear][stability]")
 {
-    GearTempDir dir;
-    const auto v = load_box(dir, box_xml());
+    const auto v = load_text(box_xml());
     Environment env;
     Simulation sim(v, env, 0.01);
     sim.reset(on_ground());

@@ -144,8 +144,7 @@ TEST_CASE("brakes blend rolling friction into full braking friction, and a caste
 
 TEST_CASE("a tyre pushes but never pulls: F_N = max(0, k·x + c·ẋ) (erratum of eq. 2.208)", "[gear]")
 {
-    GearTempDir dir;
-    const auto v = load_box(dir, box_xml());
+    const auto v = load_text(box_xml());
     Simulation sim(v, Environment{}, 0.01);
     auto ic = on_ground(1.1); // level: nose compressed 0.15 m, mains 0.10 m
     const SignalId nose_fn = signal_id(*v, "gear/nose/normal-force"), left_fn = signal_id(*v, "gear/left/normal-force");
@@ -184,14 +183,12 @@ TEST_CASE("a tyre pushes but never pulls: F_N = max(0, k·x + c·ẋ) (erratum o
 
 TEST_CASE("the steering input turns the nose wheel's rolling direction, in fraction of max or as an angle", "[gear]")
 {
-    GearTempDir dir;
     BoxOptions fraction, angle;
     angle.nose_extra = "<steering signal=\"controls/nose-wheel-angle\" max=\"10 deg\"/>";
-    const std::tuple<BoxOptions, const char*, double, const char*> cases[] = {
-        {fraction, "controls/nose-wheel", 0.5, "fraction.xml"},
-        {angle, "controls/nose-wheel-angle", 5.0 * gear_deg, "angle.xml"}};
-    for (const auto& [opts, input, value, file] : cases) {
-        const auto v = load_box(dir, box_xml(opts), file);
+    const std::tuple<BoxOptions, const char*, double> cases[] = {{fraction, "controls/nose-wheel", 0.5},
+                                                                 {angle, "controls/nose-wheel-angle", 5.0 * gear_deg}};
+    for (const auto& [opts, input, value] : cases) {
+        const auto v = load_text(box_xml(opts));
         Simulation sim(v, Environment{}, 0.01);
         auto ic = on_ground(1.1);
         ic.vel_ned = Vec3(5.0, 0.0, 0.0); // rolling north at 5 m/s
@@ -208,75 +205,60 @@ TEST_CASE("the steering input turns the nose wheel's rolling direction, in fract
 
 namespace {
 
-// Loads the box with `from` replaced by `to` and returns the load error's text ("" when it loads).
-std::string load_error(const std::string& from, const std::string& to, const BoxOptions& opts = {})
+// The box with the first `from` replaced by `to` (which must be there).
+std::string box_with(const std::string& from, const std::string& to)
 {
-    GearTempDir dir;
-    std::string xml = box_xml(opts);
+    std::string xml = box_xml();
     const auto at = xml.find(from);
     REQUIRE(at != std::string::npos);
-    xml.replace(at, from.size(), to);
-    try {
-        load_box(dir, xml);
-    } catch (const LoadError& e) {
-        return e.what();
-    }
-    return "";
+    return xml.replace(at, from.size(), to);
 }
 
 } // namespace
 
 TEST_CASE("bad <wheel> input is a located error naming the element", "[gear][bad-input]")
 {
-    using Catch::Matchers::Contains;
+    const auto bad = [](const std::string& from, const std::string& to, std::initializer_list<std::string> fragments) {
+        require_load_error(box_with(from, to), fragments);
+    };
     const std::string nose_unloaded = "<unloaded unit=\"m\">1.15 0 1.25</unloaded>";
-    CHECK_THAT(load_error(nose_unloaded, "<unloaded unit=\"m\">1.15 0 -0.2</unloaded>"),
-               Contains("box.xml:") && Contains("<wheel name=\"nose\">/<unloaded>") &&
-                   Contains("must be below the attachment point"));
-    CHECK_THAT(load_error(nose_unloaded, "<unloaded unit=\"m\">1.15 0 0</unloaded>"),
-               Contains("<wheel name=\"nose\">/<unloaded>"));
-    CHECK_THAT(load_error("3.2e4</stiffness>", "0</stiffness>"),
-               Contains("<wheel name=\"nose\">/<stiffness>") && Contains("must be positive"));
-    CHECK_THAT(load_error("3.2e4</stiffness>", "-3.2e4</stiffness>"), Contains("<stiffness> must be positive"));
-    CHECK_THAT(load_error("7.0e3</damping>", "-1</damping>"),
-               Contains("<wheel name=\"nose\">/<damping>") && Contains("must be zero or positive"));
-    CHECK_THAT(load_error("7.0e3</damping>", "0</damping>"), Contains("needs a positive <tangential_damping>"));
-    CHECK_THAT(load_error("brake=\"controls/brake-left\"", "brake=\"controls/brake-lft\""),
-               Contains("<wheel name=\"left\">") && Contains("unknown signal 'controls/brake-lft'"));
-    CHECK_THAT(load_error("brake=\"controls/brake-left\"", "brake=\"controls/nose-wheel-angle\""),
-               Contains("<wheel name=\"left\">") && Contains("must be dimensionless"));
-    CHECK_THAT(load_error("signal=\"controls/nose-wheel\"", "signal=\"controls/nose-whel\""),
-               Contains("<wheel name=\"nose\">/<steering>") && Contains("unknown signal 'controls/nose-whel'"));
-    CHECK_THAT(load_error("signal=\"controls/nose-wheel\"", "signal=\"position/height\""),
-               Contains("<steering>") && Contains("must be an angle"));
-    CHECK_THAT(load_error("max=\"10 deg\"", "max=\"10\""), Contains("<steering>") && Contains("needs a unit"));
-    CHECK_THAT(load_error("max=\"10 deg\"", "max=\"95 deg\""), Contains("<steering>") && Contains("between 0 and 90"));
-    CHECK_THAT(load_error("max=\"10 deg\"/>", "max=\"10 deg\"/><caster/>"),
-               Contains("<wheel name=\"nose\">/<caster>") && Contains("either steers or casters"));
-    CHECK_THAT(load_error("<damping unit=\"N*s/m\">7.0e3</damping>",
-                          "<damping unit=\"N*s/m\">7.0e3</damping><tangential_stiffness unit=\"N/m\">0</tangential_stiffness>"),
-               Contains("<tangential_stiffness> must be positive"));
-    CHECK_THAT(load_error("<damping unit=\"N*s/m\">7.0e3</damping>",
-                          "<damping unit=\"N*s/m\">7.0e3</damping><friction_factor>-1</friction_factor>"),
-               Contains("<wheel name=\"nose\">/<friction_factor>") && Contains("zero or positive"));
-    CHECK_THAT(load_error("<stiffness unit=\"N/m\">3.2e4", "<stiffness unit=\"N*s/m\">3.2e4"),
-               Contains("<stiffness>") && Contains("expected a unit of"));
-    CHECK_THAT(load_error("<damping unit=\"N*s/m\">7.0e3</damping>", ""),
-               Contains("<wheel name=\"nose\">") && Contains("missing required element <damping>"));
-    CHECK_THAT(load_error("<damping unit=\"N*s/m\">7.0e3</damping>", "<damping unit=\"N*s/m\">7.0e3</damping><spring/>"),
-               Contains("unknown element <spring>"));
+    const std::string damping = "<damping unit=\"N*s/m\">7.0e3</damping>";
+    bad(nose_unloaded, "<unloaded unit=\"m\">1.15 0 -0.2</unloaded>",
+        {"inline.xml:", "<wheel name=\"nose\">/<unloaded>", "must be below the attachment point"});
+    bad(nose_unloaded, "<unloaded unit=\"m\">1.15 0 0</unloaded>", {"<wheel name=\"nose\">/<unloaded>"});
+    bad("3.2e4</stiffness>", "0</stiffness>", {"<wheel name=\"nose\">/<stiffness>", "must be positive"});
+    bad("3.2e4</stiffness>", "-3.2e4</stiffness>", {"<stiffness> must be positive"});
+    bad("7.0e3</damping>", "-1</damping>", {"<wheel name=\"nose\">/<damping>", "must be zero or positive"});
+    bad("7.0e3</damping>", "0</damping>", {"needs a positive <tangential_damping>"});
+    bad("brake=\"controls/brake-left\"", "brake=\"controls/brake-lft\"",
+        {"<wheel name=\"left\">", "unknown signal 'controls/brake-lft'"});
+    bad("brake=\"controls/brake-left\"", "brake=\"controls/nose-wheel-angle\"",
+        {"<wheel name=\"left\">", "must be dimensionless"});
+    bad("signal=\"controls/nose-wheel\"", "signal=\"controls/nose-whel\"",
+        {"<wheel name=\"nose\">/<steering>", "unknown signal 'controls/nose-whel'"});
+    bad("signal=\"controls/nose-wheel\"", "signal=\"position/height\"", {"<steering>", "must be an angle"});
+    bad("max=\"10 deg\"", "max=\"10\"", {"<steering>", "needs a unit"});
+    bad("max=\"10 deg\"", "max=\"95 deg\"", {"<steering>", "between 0 and 90"});
+    bad("max=\"10 deg\"/>", "max=\"10 deg\"/><caster/>",
+        {"<wheel name=\"nose\">/<caster>", "either steers or casters"});
+    bad(damping, damping + "<tangential_stiffness unit=\"N/m\">0</tangential_stiffness>",
+        {"<tangential_stiffness> must be positive"});
+    bad(damping, damping + "<friction_factor>-1</friction_factor>",
+        {"<wheel name=\"nose\">/<friction_factor>", "zero or positive"});
+    bad("<stiffness unit=\"N/m\">3.2e4", "<stiffness unit=\"N*s/m\">3.2e4", {"<stiffness>", "expected a unit of"});
+    bad(damping, "", {"<wheel name=\"nose\">", "missing required element <damping>"});
+    bad(damping, damping + "<spring/>", {"unknown element <spring>"});
     // The unchanged box and the C172-style options load.
-    CHECK(load_error("max=\"10 deg\"/>", "max=\"10 deg\"/><friction_factor>1.05</friction_factor>"
-                                         "<rolling_factor>1.5</rolling_factor><kinetic_speed unit=\"m/s\">0.5</kinetic_speed>") ==
-          "");
-    CHECK(load_error("<steering signal=\"controls/nose-wheel\" max=\"10 deg\"/>", "<caster/>") == "");
+    CHECK_NOTHROW(load_text(box_with(
+        "max=\"10 deg\"/>", "max=\"10 deg\"/><friction_factor>1.05</friction_factor>"
+                            "<rolling_factor>1.5</rolling_factor><kinetic_speed unit=\"m/s\">0.5</kinetic_speed>")));
+    CHECK_NOTHROW(load_text(box_with("<steering signal=\"controls/nose-wheel\" max=\"10 deg\"/>", "<caster/>")));
 }
 
 TEST_CASE("off the ground the wheel makes no force and its bristle relaxes as tyre_friction gives with F_N = 0",
           "[gear]")
 {
-    GearTempDir dir;
-    const auto v = load_box(dir, box_xml());
+    const auto v = load_text(box_xml());
     Simulation sim(v, Environment{}, 0.01);
     // 1.5 m: within the struts' reach (the contact is worked out, it is open); 50 m: beyond any reach.
     for (double h : {1.5, 50.0}) {

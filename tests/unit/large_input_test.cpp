@@ -1,7 +1,7 @@
 // Huge inputs load, or fail with a located LoadError, in bounded time and memory. The bounds are generous
 // (a shared, noisy machine, sanitizer builds): they catch hangs and blow-ups, they are not benchmarks.
 #include "sim/simulation.h"
-#include "temp_files.h"
+#include "test_kit.h"
 #include "xml/document.h"
 #include "xml/table_reader.h"
 

@@ -4,8 +4,8 @@
 #include <catch2/catch.hpp>
 
 #include "script/runner.h"
-#include "sim/limits.h"
-#include "temp_files.h"
+#include "model/limits.h"
+#include "test_kit.h"
 #include "xml/error.h"
 
 #include <sys/wait.h>
@@ -18,7 +18,6 @@
 
 using namespace kestrel;
 using kestrel::test::TempDir;
-using kestrel::test::write_file;
 namespace fs = std::filesystem;
 
 namespace {
@@ -74,9 +73,9 @@ CliRun cli(const fs::path& script, const fs::path& out)
 TEST_CASE("the C172 parked on its wheels clears the ground at every structure point, by its three-view", "[limits]")
 {
     TempDir dir("limits-parked");
-    const auto path = write_file(dir.path / "s.xml",
-                                 c172_script("<height unit=\"m\">1.2</height>",
-                                             "<trim mode=\"ground\"><set signal=\"controls/brake-left\" value=\"1\"/></trim>"));
+    const auto path = dir.write(
+        "s.xml", c172_script("<height unit=\"m\">1.2</height>",
+                             "<trim mode=\"ground\"><set signal=\"controls/brake-left\" value=\"1\"/></trim>"));
     const Scenario s = load_scenario(path);
     Simulation sim(s.vehicle, s.environment, s.step);
     REQUIRE(run_scenario(s, sim, dir.path / "out", nullptr).ok);
@@ -104,7 +103,7 @@ TEST_CASE("a C172 set down tail first strikes its tail: the flight ends there, o
 {
     TempDir dir("limits-tail");
     const std::string initial = "<height unit=\"m\">1.3</height><attitude unit=\"deg\"><pitch>16</pitch></attitude>";
-    const auto end = write_file(dir.path / "end.xml", c172_script(initial, ""));
+    const auto end = dir.write("end.xml", c172_script(initial, ""));
     const Scenario s = load_scenario(end);
     std::ostringstream log;
     const RunResult r = run_scenario(s, dir.path / "api", &log);
@@ -118,14 +117,14 @@ TEST_CASE("a C172 set down tail first strikes its tail: the flight ends there, o
     CHECK(ended.status == 4);
     CHECK(fs::exists(dir.path / "end/out.csv"));
 
-    const auto fail = write_file(dir.path / "fail.xml", c172_script(initial, "<limits action=\"fail\"/>"));
+    const auto fail = dir.write("fail.xml", c172_script(initial, "<limits action=\"fail\"/>"));
     const CliRun failed = cli(fail, dir.path / "fail");
     CHECK(failed.status == 3);
     CHECK(failed.err.find("limit exceeded: structure point 'tail' touches the ground") != std::string::npos);
     CHECK(fs::exists(dir.path / "fail/out.partial.csv"));
     CHECK(!fs::exists(dir.path / "fail/out.csv"));
 
-    const auto go_on = write_file(dir.path / "go.xml", c172_script(initial, "<limits action=\"continue\"/>"));
+    const auto go_on = dir.write("go.xml", c172_script(initial, "<limits action=\"continue\"/>"));
     const RunResult flown = run_scenario(load_scenario(go_on), dir.path / "go", nullptr);
     CHECK(flown.ok);
     CHECK(flown.steps == 200);
@@ -135,17 +134,15 @@ TEST_CASE("a C172 set down tail first strikes its tail: the flight ends there, o
 TEST_CASE("a C172 above its never-exceed speed is stopped by the overspeed limit", "[limits]")
 {
     TempDir dir("limits-vne");
-    const auto fast = write_file(
-        dir.path / "s.xml",
-        c172_script("<height unit=\"ft\">3000</height><true_airspeed unit=\"kt\">175</true_airspeed>", ""));
+    const auto fast = dir.write(
+        "s.xml", c172_script("<height unit=\"ft\">3000</height><true_airspeed unit=\"kt\">175</true_airspeed>", ""));
     const RunResult r = run_scenario(load_scenario(fast), dir.path / "out", nullptr);
     CHECK(r.limit.find("calibrated airspeed") != std::string::npos);
     CHECK(r.limit.find("above the limit of 163.0 kt") != std::string::npos);
     CHECK(r.steps == 0);
 
-    const auto slow = write_file(
-        dir.path / "t.xml",
-        c172_script("<height unit=\"ft\">3000</height><true_airspeed unit=\"kt\">150</true_airspeed>", ""));
+    const auto slow = dir.write(
+        "t.xml", c172_script("<height unit=\"ft\">3000</height><true_airspeed unit=\"kt\">150</true_airspeed>", ""));
     CHECK(run_scenario(load_scenario(slow), dir.path / "out", nullptr).limit.empty());
 }
 
@@ -159,11 +156,10 @@ TEST_CASE("the load factor is about 1 g in trimmed level flight and 1/cos(bank) 
                                  R"x(><control signal="controls/elevator" min="-1" max="1"/>
     <control signal="controls/throttle" min="0" max="1"/><control signal="controls/aileron" min="-1" max="1"/>
     <control signal="controls/rudder" min="-1" max="1"/></trim>)x";
-        const auto path = write_file(
-            dir.path / "s.xml",
-            c172_script("<height unit=\"ft\">3000</height><true_airspeed unit=\"kt\">100</true_airspeed>"
-                        "<state name=\"propulsion/engine/shaft-speed\" unit=\"rpm\">2400</state>",
-                        trim, "0.01 s"));
+        const auto path = dir.write(
+            "s.xml", c172_script("<height unit=\"ft\">3000</height><true_airspeed unit=\"kt\">100</true_airspeed>"
+                                 "<state name=\"propulsion/crankshaft/speed\" unit=\"rpm\">2400</state>",
+                                 trim, "0.01 s"));
         const Scenario s = load_scenario(path);
         Simulation sim(s.vehicle, s.environment, s.step);
         const RunResult r = run_scenario(s, sim, dir.path / "out", nullptr);
@@ -212,21 +208,10 @@ TEST_CASE("check_limits names the deepest point and the limits broken, and nothi
 
 TEST_CASE("a bad <limits> is refused with its file, line and element", "[limits]")
 {
-    TempDir dir("limits-bad");
-    const auto expect = [&](const std::string& limits, const std::string& message) {
-        const auto path = write_file(dir.path / "a.xml", R"x(<?xml version="1.0"?>
-<aircraft name="a">
-  <mass><total unit="kg">10</total><inertia unit="kg*m2"><ixx>1</ixx><iyy>1</iyy><izz>1</izz></inertia></mass>
-  )x" + limits + R"x(
-</aircraft>
-)x");
-        try {
-            load_vehicle(path);
-            FAIL("accepted " << limits);
-        } catch (const LoadError& e) {
-            CHECK_THAT(e.what(), Catch::StartsWith(path.string() + ":4: error: "));
-            CHECK_THAT(e.what(), Catch::Contains(message));
-        }
+    const auto expect = [](const std::string& limits, const std::string& message) {
+        const std::string xml = test::aircraft_xml({.extra = "  " + limits});
+        test::require_load_error(
+            xml, {"inline.xml:" + std::to_string(test::line_of(xml, "<limits")) + ": error: ", message});
     };
     expect("<limits/>", "expected <structure_point>, <max_calibrated_airspeed> or <load_factor>");
     expect("<limits><load_factor min=\"2\" max=\"1.5\"/></limits>", "min must be below max");

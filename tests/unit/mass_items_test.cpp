@@ -15,8 +15,7 @@ using namespace kestrel::test::mass_items;
 TEST_CASE("mass, centre of mass and inertia follow the fuel burnt: m(t) = m0 - flow*t, parallel axes at 0 and T",
           "[mass][fuel]")
 {
-    TempDir dir("mass-burn");
-    const auto v = load(dir, aircraft_xml(k_burn_inputs, k_burn_components));
+    const auto v = load_text(mass_aircraft(k_burn_inputs, k_burn_components));
     REQUIRE(v->variable_mass);
     const double dt = 0.01, flow = 1.5, t_end = 20.0;
     Simulation sim(v, Environment{}, dt);
@@ -52,8 +51,7 @@ TEST_CASE("mass, centre of mass and inertia follow the fuel burnt: m(t) = m0 - f
 
 TEST_CASE("a point mass set by an input signal moves the centre of mass from the next step on", "[mass][point]")
 {
-    TempDir dir("mass-pilot");
-    const auto v = load(dir, aircraft_xml(k_burn_inputs, k_burn_components));
+    const auto v = load_text(mass_aircraft(k_burn_inputs, k_burn_components));
     Simulation sim(v, Environment{}, 0.01);
     sim.reset(high_up());
     sim.set_input(id(*v, "payload/pilot"), 120.0);
@@ -71,11 +69,11 @@ TEST_CASE("a point mass set by an input signal moves the centre of mass from the
 
 TEST_CASE("a fuel tank empties, stops at zero and says so, and its mass leaves the aircraft entirely", "[mass][fuel]")
 {
-    TempDir dir("mass-empty");
-    const auto v = load(dir, aircraft_xml("    <signal name=\"propulsion/engine/fuel-flow\" unit=\"kg/s\" initial=\"0.3\"/>\n",
-                                          "    <fuel_tank name=\"main\" flow=\"propulsion/engine/fuel-flow\">"
-                                          "<location unit=\"m\">0 0 -1</location><capacity unit=\"kg\">2</capacity>"
-                                          "<contents unit=\"kg\">1</contents></fuel_tank>\n"));
+    const auto v =
+        load_text(mass_aircraft("    <signal name=\"propulsion/engine/fuel-flow\" unit=\"kg/s\" initial=\"0.3\"/>\n",
+                                "    <fuel_tank name=\"main\" flow=\"propulsion/engine/fuel-flow\">"
+                                "<location unit=\"m\">0 0 -1</location><capacity unit=\"kg\">2</capacity>"
+                                "<contents unit=\"kg\">1</contents></fuel_tank>\n"));
     const double h = 0.1; // a coarse step, so that the last step overshoots empty
     Simulation sim(v, Environment{}, h);
     sim.reset(high_up());
@@ -106,14 +104,14 @@ TEST_CASE("a fuel tank empties, stops at zero and says so, and its mass leaves t
 TEST_CASE("compartments that feed one flow share it equally, and when one runs dry the other takes all of it",
           "[mass][fuel]")
 {
-    TempDir dir("mass-share");
-    const auto v = load(dir, aircraft_xml("    <signal name=\"propulsion/engine/fuel-flow\" unit=\"kg/s\" initial=\"1\"/>\n",
-                                          "    <fuel_tank name=\"wing\" flow=\"propulsion/engine/fuel-flow\">\n"
-                                          "      <compartment name=\"left\"><location unit=\"m\">0 -1 0</location>"
-                                          "<capacity unit=\"kg\">50</capacity><contents unit=\"kg\">10</contents></compartment>\n"
-                                          "      <compartment name=\"right\"><location unit=\"m\">0 1 0</location>"
-                                          "<capacity unit=\"kg\">50</capacity><contents unit=\"kg\">30</contents></compartment>\n"
-                                          "    </fuel_tank>\n"));
+    const auto v =
+        load_text(mass_aircraft("    <signal name=\"propulsion/engine/fuel-flow\" unit=\"kg/s\" initial=\"1\"/>\n",
+                                "    <fuel_tank name=\"wing\" flow=\"propulsion/engine/fuel-flow\">\n"
+                                "      <compartment name=\"left\"><location unit=\"m\">0 -1 0</location>"
+                                "<capacity unit=\"kg\">50</capacity><contents unit=\"kg\">10</contents></compartment>\n"
+                                "      <compartment name=\"right\"><location unit=\"m\">0 1 0</location>"
+                                "<capacity unit=\"kg\">50</capacity><contents unit=\"kg\">30</contents></compartment>\n"
+                                "    </fuel_tank>\n"));
     const double h = 0.01;
     Simulation sim(v, Environment{}, h);
     sim.reset(high_up());
@@ -136,15 +134,16 @@ TEST_CASE("compartments that feed one flow share it equally, and when one runs d
 
 TEST_CASE("a script's <initial><state> sets a tank's contents by name", "[mass][fuel][script]")
 {
-    TempDir dir("mass-script");
-    load(dir, aircraft_xml("    <signal name=\"propulsion/engine/fuel-flow\" unit=\"kg/s\" initial=\"0\"/>\n",
-                           "    <fuel_tank name=\"main\" flow=\"propulsion/engine/fuel-flow\">"
-                           "<location unit=\"m\">1 0 0</location><capacity unit=\"lb\">100</capacity></fuel_tank>\n"));
-    write_file(dir.path / "s.xml",
-               "<?xml version=\"1.0\"?>\n<script>\n  <aircraft file=\"a.xml\"/>\n"
-               "  <initial><height unit=\"m\">1000</height><state name=\"fuel/main/mass\" unit=\"lb\">30</state></initial>\n"
-               "  <run step=\"0.01 s\" end=\"1 s\"/>\n</script>\n");
-    const Scenario s = load_scenario(dir.path / "s.xml", mass_registry());
+    const TempDir dir("mass-script"); // a script names its aircraft by file
+    dir.write("a.xml",
+              mass_aircraft("    <signal name=\"propulsion/engine/fuel-flow\" unit=\"kg/s\" initial=\"0\"/>\n",
+                            "    <fuel_tank name=\"main\" flow=\"propulsion/engine/fuel-flow\">"
+                            "<location unit=\"m\">1 0 0</location><capacity unit=\"lb\">100</capacity></fuel_tank>\n"));
+    const auto script = dir.write("s.xml", "<?xml version=\"1.0\"?>\n<script>\n  <aircraft file=\"a.xml\"/>\n"
+                                           "  <initial><height unit=\"m\">1000</height><state name=\"fuel/main/mass\" "
+                                           "unit=\"lb\">30</state></initial>\n"
+                                           "  <run step=\"0.01 s\" end=\"1 s\"/>\n</script>\n");
+    const Scenario s = load_scenario(script);
     Simulation sim(s.vehicle, s.environment, s.step);
     sim.reset(s.initial, s.start_time);
     CHECK(sim.signal(id(*s.vehicle, "fuel/main/contents")) == Approx(30.0 * 0.45359237).epsilon(1e-12));

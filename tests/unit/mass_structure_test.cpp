@@ -25,10 +25,9 @@ TEST_CASE("Steiner's theorem for a box: the closed form about its centre, moved 
     CHECK(i_o(0, 1) == Approx(-12.0 * 1.0 * -2.0));
 
     // The same box as a structure group adds exactly that to the body.
-    TempDir dir("mass-box");
-    const auto v = load(dir, aircraft_xml("", "    <structure_group name=\"wing\"><mass unit=\"kg\">12</mass>"
-                                              "<location unit=\"m\">1 -2 0.5</location><box unit=\"m\">1 2 3</box>"
-                                              "</structure_group>\n"));
+    const auto v = load_text(mass_aircraft("", "    <structure_group name=\"wing\"><mass unit=\"kg\">12</mass>"
+                                               "<location unit=\"m\">1 -2 0.5</location><box unit=\"m\">1 2 3</box>"
+                                               "</structure_group>\n"));
     Simulation sim(v, Environment{}, 0.01);
     sim.reset(high_up());
     const HandSum base = hand_sum({});
@@ -49,13 +48,13 @@ TEST_CASE("cylinders, tubes and spheres have their textbook inertia", "[mass][st
     CHECK(sphere_inertia(5.0, 2.0, 0.0)(1, 1) == Approx(8.0));
     CHECK(sphere_inertia(3.0, 1.0, 0.999999)(2, 2) == Approx(2.0).epsilon(1e-5));
 
-    TempDir dir("mass-shapes");
-    const auto v = load(dir, aircraft_xml("", "    <structure_group name=\"fuselage\"><mass unit=\"kg\">6</mass>"
-                                              "<location unit=\"m\">0 0 0</location><cylinder axis=\"x\" unit=\"m\">"
-                                              "<radius>0.5</radius><length>2</length></cylinder></structure_group>\n"
-                                              "    <structure_group name=\"ball\"><mass unit=\"kg\">5</mass>"
-                                              "<location unit=\"m\">0 0 0</location><sphere><radius unit=\"m\">2</radius>"
-                                              "</sphere></structure_group>\n"));
+    const auto v =
+        load_text(mass_aircraft("", "    <structure_group name=\"fuselage\"><mass unit=\"kg\">6</mass>"
+                                    "<location unit=\"m\">0 0 0</location><cylinder axis=\"x\" unit=\"m\">"
+                                    "<radius>0.5</radius><length>2</length></cylinder></structure_group>\n"
+                                    "    <structure_group name=\"ball\"><mass unit=\"kg\">5</mass>"
+                                    "<location unit=\"m\">0 0 0</location><sphere><radius unit=\"m\">2</radius>"
+                                    "</sphere></structure_group>\n"));
     Simulation sim(v, Environment{}, 0.01);
     sim.reset(high_up());
     CHECK((sim.mass_model().inertia_o - (hand_sum({}).inertia_o + c + sphere_inertia(5.0, 2.0, 0.0))).norm() < 1e-9);

@@ -1,12 +1,12 @@
-// Helpers for the tests of point masses, fuel tanks and structure groups: a 700 kg base body, loading
-// with the mass items registered, and the hand sum of eq. 2.210-2.213 written out element by element.
+// Helpers for the tests of point masses, fuel tanks and structure groups: a 700 kg base body to add
+// them to, and the hand sum of eq. 2.210-2.213 written out element by element.
 #pragma once
 
 #include "components/mass/mass_items.h"
 #include "dynamics/mass_model.h"
 #include "sim/initial_conditions.h"
-#include "sim/vehicle.h"
-#include "temp_files.h"
+#include "model/vehicle.h"
+#include "test_kit.h"
 
 #include <catch2/catch.hpp>
 
@@ -14,31 +14,19 @@
 #include <string>
 #include <vector>
 
-// Own namespace: the unit tests are one executable, and other helpers use names such as load().
+// Own namespace: the unit tests are one executable, and other helpers use names such as id().
 namespace kestrel::test::mass_items {
-
-inline Registry mass_registry()
-{
-    Registry r;
-    register_builtin_components(r);
-    return r;
-}
 
 // A 700 kg base body (centre of mass and inertia as the C172's empty airframe, rounded) with `inputs`
 // and `components` added.
-inline std::string aircraft_xml(const std::string& inputs, const std::string& components)
+inline std::string mass_aircraft(const std::string& inputs, const std::string& components)
 {
-    return "<?xml version=\"1.0\"?>\n<aircraft name=\"mass test\">\n"
-           "  <mass>\n    <total unit=\"kg\">700</total>\n"
-           "    <center_of_mass unit=\"m\">-0.2 0 -0.06</center_of_mass>\n"
-           "    <inertia unit=\"kg*m2\"><ixx>2000</ixx><iyy>2300</iyy><izz>3800</izz><ixz>117</ixz></inertia>\n"
-           "  </mass>\n  <inputs>\n" +
-           inputs + "  </inputs>\n  <components>\n" + components + "  </components>\n</aircraft>\n";
-}
-
-inline std::shared_ptr<const Vehicle> load(const TempDir& dir, const std::string& xml, const std::string& file = "a.xml")
-{
-    return load_vehicle(write_file(dir.path / file, xml), mass_registry());
+    return aircraft_xml(
+        {.name = "mass test",
+         .mass = "<total unit=\"kg\">700</total><center_of_mass unit=\"m\">-0.2 0 -0.06</center_of_mass>\n"
+                 "    <inertia unit=\"kg*m2\"><ixx>2000</ixx><iyy>2300</iyy><izz>3800</izz><ixz>117</ixz></inertia>",
+         .inputs = inputs,
+         .components = components});
 }
 
 // Eq. 2.210 written out element by element: the tensor of a point mass m at (x, y, z) about O.
@@ -115,17 +103,5 @@ inline const std::string k_burn_components =
     "      <compartment name=\"right\"><location unit=\"m\">-0.2 0.2 -0.7</location>"
     "<capacity unit=\"kg\">76.3</capacity><contents unit=\"kg\">60</contents></compartment>\n"
     "    </fuel_tank>\n";
-
-inline std::string load_error(const TempDir& dir, const std::string& xml)
-{
-    try {
-        load(dir, xml);
-    } catch (const LoadError& e) {
-        CHECK(e.line() > 0);
-        return e.what();
-    }
-    FAIL("no LoadError for a bad input");
-    return {};
-}
 
 } // namespace kestrel::test::mass_items

@@ -1,7 +1,8 @@
 // Proves that a step allocates nothing: this test executable replaces the global operator new with
 // one that counts, and the counts around stepping must not move.
 #include "reference_data.h"
-#include "script/csv_writer.h"
+#include "test_kit.h"
+#include "io/csv_writer.h"
 #include "sim/simulation.h"
 
 #include <catch2/catch.hpp>
@@ -77,7 +78,8 @@ TEST_CASE("an RK4 step, signal reads and input writes allocate nothing on the he
 
 TEST_CASE("writing CSV values and rows allocates nothing on the heap", "[alloc]")
 {
-    const auto path = std::filesystem::temp_directory_path() / "kestrel_alloc_test.csv";
+    const kestrel::test::TempDir dir("alloc");
+    const auto path = dir.path / "values.csv";
     {
         kestrel::CsvWriter w;
         w.open(path, {"a", "b", "c"});
@@ -92,5 +94,4 @@ TEST_CASE("writing CSV values and rows allocates nothing on the heap", "[alloc]"
         CHECK(n == 0);
         w.commit();
     }
-    std::filesystem::remove(path);
 }

@@ -1,46 +1,55 @@
-// Test rig for <piston_engine> (propulsion_test.cpp): the C172 engine and propeller of c172-data.md as
-// an aircraft file, the component evaluated alone on a hand-made FlightView (Stand), and the same
-// aircraft flown by kestrel::Simulation at constant airspeed in a world without gravity (Flight).
+// Test rig for <shaft>, <piston_engine> and <propeller> (propulsion_test.cpp): the C172 engine and
+// propeller of c172-data.md on one crankshaft as an aircraft file, flown by kestrel::Simulation in a
+// world without gravity. A Stand puts the aircraft at a state of our choosing (shaft speed, height,
+// airspeed, body rates) and reads what the components and the shaft write; a Flight flies it at
+// constant airspeed (1e6 kg keeps its speed and height) while the shaft speed, a state like any other,
+// settles.
 #pragma once
 
 #include <catch2/catch.hpp>
 
-#include "components/propulsion/propulsion.h"
+#include "dynamics/rigid_body.h"
+#include "model/vehicle.h"
 #include "script/scenario.h"
 #include "sim/simulation.h"
-#include "sim/vehicle.h"
+#include "test_kit.h"
 
-#include <chrono>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
+#include <memory>
 #include <numbers>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace kestrel::propulsion_test {
-
-namespace fs = std::filesystem;
 
 inline constexpr double kt = 1852.0 / 3600.0;
 inline constexpr double ft = 0.3048;
 inline constexpr double rpm = std::numbers::pi / 30.0; // rpm → rad/s
 inline constexpr double rated_power = 134.2e3;
 inline constexpr double sfc = 0.2534e-3 / 3600.0; // 253.4 g/(kW·h) in kg/J
+inline constexpr double engine_inertia = 2.0, propeller_inertia = 0.8; // [kg·m²], as in the file below
 
-inline Registry propulsion_registry()
-{
-    Registry r;
-    register_builtin_components(r);
-    if (!r.find("piston_engine")) // builtin.cpp registers it once the lead has added it
-        register_propulsion(r);
-    return r;
-}
+inline const std::string levers = R"(throttle="controls/throttle" mixture="controls/mixture")";
+inline const std::string fuel_valve_levers =
+    R"(throttle="controls/throttle" mixture="controls/mixture" fuel="controls/fuel-valve")";
 
-// The C172 engine and propeller of c172-data.md. `engine_extra` goes into <piston_engine>, `prop_extra`
-// into <propeller>; `attrs` are the engine's attributes.
-inline std::string c172_xml(const std::string& engine_extra = "", const std::string& prop_extra = "",
-                     const std::string& attrs = R"(throttle="controls/throttle" mixture="controls/mixture")",
-                     const std::string& after = "")
+// What goes into the test aircraft besides the C172 data: each `*_attrs` after the element's name and
+// shaft attributes, each `*_extra` among its children, `before` above the shaft, `after` below the
+// propeller.
+struct Parts {
+    std::string shaft_attrs = R"(rotation="clockwise")";
+    std::string shaft_extra = "";
+    std::string engine_attrs = levers;
+    std::string engine_extra = "";
+    std::string prop_attrs = R"(rotation="clockwise")";
+    std::string prop_extra = "";
+    std::string before = "";
+    std::string after = "";
+};
+
+// The C172 engine and propeller of c172-data.md, on a crankshaft that starts at 2000 rpm.
+inline std::string c172_xml(const Parts& p = {})
 {
     return R"(<?xml version="1.0"?>
 <aircraft name="engine test stand">
@@ -52,34 +61,38 @@ inline std::string c172_xml(const std::string& engine_extra = "", const std::str
     <signal name="controls/fuel-valve" initial="1"/>
   </inputs>
   <components>
-    <piston_engine name="engine" )" + attrs + R"(>
+)" + p.before + R"(
+    <shaft name="crankshaft" )" + p.shaft_attrs + R"(>
+      <initial_rpm unit="rpm">2000</initial_rpm>
+)" + p.shaft_extra + R"(
+    </shaft>
+    <piston_engine name="engine" shaft="crankshaft" )" + p.engine_attrs + R"(>
       <max_power unit="W">134200</max_power>
       <max_rpm unit="rpm">2700</max_rpm>
       <sfc unit="g/W*h">0.2534</sfc>
       <inertia unit="kg*m2">2.0</inertia>
-      <initial_rpm unit="rpm">2000</initial_rpm>
       <fuel_air_ratio><breakpoints of="mixture">0 1</breakpoints><values>0.04 0.08</values></fuel_air_ratio>
       <power_factor>
         <breakpoints of="fuel_air_ratio">0.05 0.06 0.07 0.08 0.09 0.10 0.11 0.12 0.13</breakpoints>
         <values>0 0.87 0.97 1.00 0.98 0.96 0.87 0.50 0</values>
       </power_factor>
-)" + engine_extra + R"(
-      <propeller rotation="clockwise">
-        <diameter unit="m">1.93</diameter>
-        <position unit="m">2.06 0 0</position>
-        <inertia unit="kg*m2">0.8</inertia>
-)" + prop_extra + R"(
-        <thrust_coefficient factor="0.9">
-          <breakpoints of="advance_ratio">0 0.1 0.2 0.3 0.4 0.5 0.6 0.7 0.8 0.9 1.0 1.1 1.2 1.3 1.4 1.5 1.6 1.7 1.8 1.9 2.0 2.5 3.0 3.5 4.0 4.5 5.0</breakpoints>
-          <values>0.104 0.104 0.103 0.101 0.093 0.081 0.069 0.055 0.039 0.023 0.007 -0.008 -0.024 -0.040 -0.055 -0.070 -0.084 -0.098 -0.112 -0.126 -0.139 -0.210 -0.284 -0.366 -0.454 -0.564 -0.673</values>
-        </thrust_coefficient>
-        <power_coefficient>
-          <breakpoints of="advance_ratio">0 0.1 0.2 0.3 0.4 0.5 0.6 0.7 0.8 0.9 1.0 1.1 1.2 1.3 1.4 1.5 1.6 1.7 1.8 1.9 2.0 2.5 3.0 3.5 4.0 4.5 5.0</breakpoints>
-          <values>0.066 0.065 0.064 0.062 0.060 0.058 0.054 0.047 0.037 0.025 0.011 -0.005 -0.020 -0.033 -0.044 -0.054 -0.064 -0.074 -0.084 -0.095 -0.106 -0.165 -0.232 -0.307 -0.387 -0.481 -0.575</values>
-        </power_coefficient>
-      </propeller>
+)" + p.engine_extra + R"(
     </piston_engine>
-)" + after + R"(
+    <propeller name="propeller" shaft="crankshaft" )" + p.prop_attrs + R"(>
+      <diameter unit="m">1.93</diameter>
+      <position unit="m">2.06 0 0</position>
+      <inertia unit="kg*m2">0.8</inertia>
+)" + p.prop_extra + R"(
+      <thrust_coefficient factor="0.9">
+        <breakpoints of="advance_ratio">0 0.1 0.2 0.3 0.4 0.5 0.6 0.7 0.8 0.9 1.0 1.1 1.2 1.3 1.4 1.5 1.6 1.7 1.8 1.9 2.0 2.5 3.0 3.5 4.0 4.5 5.0</breakpoints>
+        <values>0.104 0.104 0.103 0.101 0.093 0.081 0.069 0.055 0.039 0.023 0.007 -0.008 -0.024 -0.040 -0.055 -0.070 -0.084 -0.098 -0.112 -0.126 -0.139 -0.210 -0.284 -0.366 -0.454 -0.564 -0.673</values>
+      </thrust_coefficient>
+      <power_coefficient>
+        <breakpoints of="advance_ratio">0 0.1 0.2 0.3 0.4 0.5 0.6 0.7 0.8 0.9 1.0 1.1 1.2 1.3 1.4 1.5 1.6 1.7 1.8 1.9 2.0 2.5 3.0 3.5 4.0 4.5 5.0</breakpoints>
+        <values>0.066 0.065 0.064 0.062 0.060 0.058 0.054 0.047 0.037 0.025 0.011 -0.005 -0.020 -0.033 -0.044 -0.054 -0.064 -0.074 -0.084 -0.095 -0.106 -0.165 -0.232 -0.307 -0.387 -0.481 -0.575</values>
+      </power_coefficient>
+    </propeller>
+)" + p.after + R"(
   </components>
 </aircraft>
 )";
@@ -93,89 +106,89 @@ inline std::string sub(std::string text, const std::string& from, const std::str
     return text.replace(at, from.size(), to);
 }
 
-inline const std::string fuel_valve_attrs =
-    R"(throttle="controls/throttle" mixture="controls/mixture" fuel="controls/fuel-valve")";
+inline std::shared_ptr<const Vehicle> load(const std::string& xml) { return test::load_text(xml); }
 
-// This run's folder under the system temp folder, removed with everything in it at exit.
-inline const fs::path& temp_root()
+// A world without gravity or Earth rotation: the inertial body rates are the Earth-relative ones.
+inline Environment weightless() { return Environment{make_sphere(6371000.0, 0.0, 0.0, GravityModel::central)}; }
+
+// The index in the simulation's state vector of the component state called `name`.
+inline std::size_t state_index(const Vehicle& v, const std::string& name)
 {
-    struct Root {
-        fs::path path = fs::temp_directory_path() /
-                        ("kestrel-propulsion-" + std::to_string(std::chrono::steady_clock::now().time_since_epoch().count()));
-        Root() { fs::create_directories(path); }
-        ~Root()
-        {
-            std::error_code ec;
-            fs::remove_all(path, ec);
-        }
-    };
-    static const Root root;
-    return root.path;
+    const auto& states = v.component_state_info;
+    for (std::size_t i = 0; i < states.size(); ++i)
+        if (states[i].name == name)
+            return rigid::count + i;
+    FAIL("no component state " << name);
+    return 0;
 }
 
-// Writes an aircraft file into a folder of its own (a script may sit beside it).
-inline fs::path write_temp(const std::string& text)
-{
-    static int counter = 0;
-    const fs::path dir = temp_root() / std::to_string(counter++);
-    fs::create_directories(dir);
-    const fs::path path = dir / "aircraft.xml";
-    std::ofstream(path) << text;
-    return path;
-}
-
-inline std::shared_ptr<const Vehicle> load(const std::string& xml)
-{
-    return load_vehicle(write_temp(xml), propulsion_registry());
-}
-
-// The engine component evaluated directly, at a shaft speed and a flight condition of our choosing.
-struct Stand {
-    std::shared_ptr<const Vehicle> vehicle;
-    const Component* engine = nullptr;
-    std::vector<double> signals, x, xdot;
-    std::vector<TableHint> hints;
-    std::vector<double> held; // ComponentIo::held: every evaluation here is a step's first (written)
-    StandardAtmosphere1976 atmosphere;
-
-    explicit Stand(const std::string& xml = c172_xml()) : vehicle(load(xml))
+// Reading signals by name, for a Stand and a Flight alike.
+struct Reader {
+    Simulation sim;
+    explicit Reader(std::shared_ptr<const Vehicle> v, double step = 0.01) : sim(std::move(v), weightless(), step) {}
+    SignalId id(const std::string& name) const
     {
-        engine = vehicle->components.front().get();
-        signals.assign(vehicle->signals.size(), 0.0);
-        for (SignalId i = 0; i < signals.size(); ++i)
-            signals[i] = vehicle->signals.info(i).initial;
-        x.assign(vehicle->component_states, 0.0);
-        xdot.assign(vehicle->component_states, 0.0);
-        hints.assign(vehicle->component_hints, 0);
-        held.assign(vehicle->component_held, 0.0);
+        const auto found = sim.vehicle().signals.find(name);
+        REQUIRE(found.has_value());
+        return *found;
     }
-    double& sig(const std::string& name) { return signals.at(*vehicle->signals.find(name)); }
-    double out(const std::string& what) { return sig("propulsion/engine/" + what); }
-
-    // Shaft speed [rpm], height [m], airspeed along body x [m/s], inertial body rate.
-    ForceMoment run(double shaft_rpm, double height = 0.0, double airspeed = 0.0, const Vec3& omg = Vec3::Zero())
+    double get(const std::string& name) { return sim.signal(id(name)); }
+    double out(const std::string& what) { return get("propulsion/engine/" + what); }
+    double prop(const std::string& what) { return get("propulsion/propeller/" + what); }
+    double shaft(const std::string& what) { return get("propulsion/crankshaft/" + what); }
+    Vec3 triple(const std::string& prefix, const char* axes)
     {
-        FlightView view;
-        view.air = atmosphere.at_geometric_height(height);
-        view.vel_bas = view.vel_air_bas = Vec3(airspeed, 0.0, 0.0);
-        view.omg_bas = view.omg_rel_bas = omg;
-        view.airspeed = airspeed;
-        view.signals = signals.data();
-        view.wanted = vehicle->every_signal.data();
-        x[engine->state_offset] = shaft_rpm * rpm;
-        ComponentIo io{x.data() + engine->state_offset, xdot.data() + engine->state_offset,
-                       hints.data() + engine->hint_offset, nullptr, signals.data(),
-                       held.data() + engine->held_offset};
-        ForceMoment fm;
-        engine->evaluate(view, io, fm);
-        return fm;
+        return {get(prefix + axes[0]), get(prefix + axes[1]), get(prefix + axes[2])};
     }
-    double shaft_accel() const { return xdot[engine->state_offset]; }
+    // The propeller's force, the only one (the engine and the shaft make none).
+    Vec3 force() { return triple("propulsion/propeller/force-", "xyz"); }
+    // The propeller's own moment (r × T − Q·s) and the shaft's reaction −(dh/dt + Ω × h).
+    Vec3 prop_moment() { return triple("propulsion/propeller/moment-", "lmn"); }
+    Vec3 shaft_moment() { return triple("propulsion/crankshaft/moment-", "lmn"); }
+    // Everything the propulsion puts on the airframe about the body reference point.
+    Vec3 moment() { return prop_moment() + shaft_moment(); }
+    double shaft_accel() { return shaft("acceleration"); } // dω/dt [rad/s²]
+    AirState air(double height) const { return sim.environment().atmosphere.at_geometric_height(height); }
+};
+
+// The aircraft put at a shaft speed and a flight condition of our choosing, evaluated there once: what a
+// hand-made flight view gave the old engine component, through the simulation itself.
+struct Stand : Reader {
+    std::size_t shaft_state;
+    std::vector<std::pair<SignalId, double>> inputs; // set by set(), kept through run()'s reset
+
+    explicit Stand(const std::string& xml = c172_xml())
+        : Reader(load(xml)), shaft_state(state_index(sim.vehicle(), "propulsion/crankshaft/speed"))
+    {
+        sim.reset(InitialConditions{});
+    }
+    void set(const std::string& name, double value)
+    {
+        inputs.emplace_back(id(name), value);
+        sim.set_input(id(name), value);
+    }
+
+    // Shaft speed [rpm], height [m], true airspeed along body x [m/s], inertial body rates [rad/s].
+    void run(double shaft_rpm, double height = 0.0, double airspeed = 0.0, const Vec3& omg = Vec3::Zero())
+    {
+        InitialConditions ic;
+        ic.position.h = height;
+        ic.velocity_kind = InitialConditions::VelocityKind::airspeed;
+        ic.true_airspeed = airspeed;
+        ic.rates_bas = omg;
+        ic.rates_inertial = true;
+        sim.reset(ic); // the inputs go back to their initial values
+        for (const auto& [input, value] : inputs)
+            sim.set_input(input, value);
+        std::vector<double> x = sim.state();
+        x[shaft_state] = shaft_rpm * rpm;
+        sim.set_state(x);
+    }
 
     // The steady shaft speed [rpm]: where the shaft's acceleration changes sign, found by bisection.
     double steady_rpm(double height, double airspeed)
     {
-        double lo = 400.0, hi = 4000.0;
+        double lo = 400.0, hi = 8000.0;
         for (int i = 0; i < 60; ++i) {
             const double mid = 0.5 * (lo + hi);
             run(mid, height, airspeed);
@@ -186,12 +199,9 @@ struct Stand {
     }
 };
 
-// The test vehicle flown by kestrel::Simulation in a world without gravity: at 1e6 kg it keeps its
-// airspeed and height while the shaft speed, an RK4 state like any other, settles.
-struct Flight {
-    Simulation sim;
-    Flight(const std::string& xml, double height, double airspeed)
-        : sim(load(xml), Environment{make_sphere(6371000.0, 0.0, 0.0, GravityModel::central)}, 0.01)
+// The test vehicle flown at constant airspeed and height.
+struct Flight : Reader {
+    Flight(const std::string& xml, double height, double airspeed) : Reader(load(xml))
     {
         InitialConditions ic;
         ic.position.h = height;
@@ -199,8 +209,7 @@ struct Flight {
         ic.true_airspeed = airspeed;
         sim.reset(ic);
     }
-    double get(const std::string& name) { return sim.signal(*sim.vehicle().signals.find(name)); }
-    void set(const std::string& name, double v) { sim.set_input(*sim.vehicle().signals.find(name), v); }
+    void set(const std::string& name, double v) { sim.set_input(id(name), v); }
     void fly(double seconds)
     {
         const auto n = static_cast<int>(std::lround(seconds / sim.step_size()));
@@ -209,18 +218,20 @@ struct Flight {
     }
 };
 
-inline void require_load_error(const std::string& xml, const std::string& element, const std::string& message)
+// Loading `xml` fails with a message containing `message`, at an element whose path contains
+// `element` and `component` (the component the error belongs to).
+inline void require_load_error(const std::string& xml, const std::string& element, const std::string& message,
+                               const std::string& component = "<piston_engine name=\"engine\">",
+                               const Registry& registry = test::builtin_registry())
 {
-    try {
-        load(xml);
-        FAIL("loaded without error; expected: " << message);
-    } catch (const LoadError& e) {
-        INFO(e.what());
-        CHECK(e.line() > 0);
-        CHECK(e.element().find("<piston_engine name=\"engine\">") != std::string::npos);
-        CHECK(e.element().find(element) != std::string::npos);
-        CHECK(e.message().find(message) != std::string::npos);
-    }
+    const LoadError e = test::require_load_error(xml, registry, {message});
+    INFO(e.what());
+    CHECK(e.element().find(component) != std::string::npos);
+    CHECK(e.element().find(element) != std::string::npos);
+    CHECK(e.message().find(message) != std::string::npos);
 }
+
+inline const std::string at_propeller = "<propeller name=\"propeller\">";
+inline const std::string at_shaft = "<shaft name=\"crankshaft\">";
 
 } // namespace kestrel::propulsion_test

@@ -1,18 +1,31 @@
-// <piston_engine> with its <propeller> (section 2.8, eq. 2.214-2.222 with the errata), on the C172 data of
-// c172-data.md: the engine's power, manifold pressure and fuel flow, the propeller's thrust and torque,
-// the shaft-speed state flown by kestrel::Simulation, the moments on the airframe, and bad inputs.
+// <shaft>, <piston_engine> and <propeller> (section 2.8, eq. 2.214-2.222 with the errata), on the C172
+// data of c172-data.md: the engine's power, manifold pressure and fuel flow, the propeller's thrust and
+// torque, the shaft's speed integrated by kestrel::Simulation from the torques on it (with gear ratios
+// and its own inertia), the moments on the airframe, the step cache, and bad inputs.
 #include <catch2/catch.hpp>
 
 #include "components/propulsion/piston_engine_model.h"
 #include "propulsion_rig.h"
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <string>
 
 using namespace kestrel;
 using namespace kestrel::propulsion_test;
+
+namespace {
+
+// The test aircraft with the propeller geared to `g` times the shaft's speed and a shaft inertia of
+// its own of `shaft_inertia` kg·m².
+std::string geared_xml(double g, double shaft_inertia, Parts p = {})
+{
+    p.prop_extra += "<gear_ratio>" + std::to_string(g) + "</gear_ratio>";
+    if (shaft_inertia > 0.0)
+        p.shaft_extra += "<inertia unit=\"kg*m2\">" + std::to_string(shaft_inertia) + "</inertia>";
+    return c172_xml(p);
+}
+
+} // namespace
 
 TEST_CASE("full throttle at sea level and 2700 rpm gives the rated power (eq. 2.216-2.218)", "[propulsion]")
 {
@@ -25,9 +38,11 @@ TEST_CASE("full throttle at sea level and 2700 rpm gives the rated power (eq. 2.
     // Less speed, less power; closing the throttle takes most of it away.
     s.run(2300.0);
     CHECK(s.out("power") < 0.95 * rated_power);
-    s.sig("controls/throttle") = 0.0;
+    s.set("controls/throttle", 0.0);
     s.run(2700.0);
     CHECK(s.out("power") < 0.0); // at the idle floor, friction outweighs combustion at 2700 rpm
+    // Closed, static, at sea level: the idle floor k_idle = 0.22 idles the C172 data at about 684 rpm.
+    CHECK(s.steady_rpm(0.0, 0.0) == Approx(684.0).margin(5.0));
 }
 
 TEST_CASE("manifold pressure stays between an idle floor and the ambient pressure (eq. 2.214 erratum)",
@@ -53,9 +68,10 @@ TEST_CASE("manifold pressure stays between an idle floor and the ambient pressur
     }
     // The component's signal follows the ambient pressure aloft.
     Stand s;
-    const double p8000 = s.atmosphere.at_geometric_height(8000.0 * ft).pressure;
-    s.sig("controls/throttle") = 0.0;
+    const double p8000 = s.air(8000.0 * ft).pressure;
+    s.set("controls/throttle", 0.0);
     s.run(2000.0, 8000.0 * ft);
+    CHECK(s.get("atmosphere/pressure") == Approx(p8000).epsilon(1e-12));
     CHECK(s.out("manifold-pressure") == Approx(k_idle * p8000));
 }
 
@@ -70,23 +86,24 @@ TEST_CASE("fuel flow is the specific fuel consumption times the shaft power", "[
     INFO("fuel flow at rated power: " << s.out("fuel-flow") * 3600.0 << " kg/h");
     CHECK(s.out("fuel-flow") * 3600.0 == Approx(33.9).margin(0.2));
     // No fuel (a valve signal at 0): no combustion, no flow, only friction.
-    Stand cut(c172_xml("", "", fuel_valve_attrs));
-    cut.sig("controls/fuel-valve") = 0.0;
+    Stand cut(c172_xml({.engine_attrs = fuel_valve_levers}));
+    cut.set("controls/fuel-valve", 0.0);
     cut.run(2400.0);
     CHECK(cut.out("fuel-flow") == 0.0);
     CHECK(cut.out("power") < 0.0);
+    CHECK(cut.shaft_accel() < 0.0); // friction and the propeller both brake the shaft
 }
 
 TEST_CASE("thin air enriches the metered mixture and leaning restores full power (eq. 2.215 erratum)",
           "[propulsion]")
 {
     Stand s;
-    const AirState air = s.atmosphere.at_geometric_height(8000.0 * ft);
+    const AirState air = s.air(8000.0 * ft);
     s.run(2700.0, 8000.0 * ft);
     CHECK(s.out("fuel-air-ratio") == Approx(0.08 * 1.225 / air.density));
     const double rich = s.out("power");
     CHECK(s.out("power-factor") < 0.96);
-    s.sig("controls/mixture") = 0.57; // FAR0 = 0.0628, × ρ0/ρ = 0.080
+    s.set("controls/mixture", 0.57); // FAR0 = 0.0628, × ρ0/ρ = 0.080
     s.run(2700.0, 8000.0 * ft);
     CHECK(s.out("power-factor") == Approx(1.0).margin(0.002));
     CHECK(s.out("power") > rich);
@@ -98,14 +115,20 @@ TEST_CASE("C172 static thrust at full throttle is about 2.4 kN at about 2300 rpm
 {
     Flight f(c172_xml(), 0.0, 0.0);
     f.fly(30.0);
-    const double n = f.get("propulsion/engine/rpm") / rpm, thrust = f.get("propulsion/engine/thrust");
-    INFO("static: " << n << " rpm, " << thrust << " N, " << f.get("propulsion/engine/power") / 1e3 << " kW");
+    const double n = f.out("rpm") / rpm, thrust = f.prop("thrust");
+    INFO("static: " << n << " rpm, " << thrust << " N, " << f.out("power") / 1e3 << " kW");
     CHECK(n == Approx(2314.0).margin(5.0));
     CHECK(thrust > 2000.0);
     CHECK(thrust < 2600.0);
-    CHECK(f.get("propulsion/engine/advance-ratio") == Approx(0.0).margin(0.002)); // 1e6 kg creeps a little
-    // Torque balance: the shaft has settled, the propeller absorbs the engine's torque.
-    CHECK(f.get("propulsion/engine/propeller-torque") == Approx(f.get("propulsion/engine/engine-torque")).epsilon(1e-4));
+    CHECK(f.prop("advance-ratio") == Approx(0.0).margin(0.002)); // 1e6 kg creeps a little
+    // One shaft, no gears: shaft, engine and propeller turn together.
+    CHECK(f.shaft("rpm") == f.out("rpm"));
+    CHECK(f.prop("rpm") == f.out("rpm"));
+    CHECK(f.sim.state()[state_index(f.sim.vehicle(), "propulsion/crankshaft/speed")] == Approx(f.shaft("rpm")));
+    // Torque balance: the shaft has settled, the propeller absorbs the engine's torque and power.
+    CHECK(f.prop("torque") == Approx(f.out("engine-torque")).epsilon(1e-4));
+    CHECK(f.prop("power") == Approx(f.out("power")).epsilon(1e-4));
+    CHECK(std::abs(f.shaft_accel()) < 1e-3);
     // T = ρ n² D⁴ C_T with C_T(0) = 0.9 × 0.104.
     const double rps = n / 60.0;
     CHECK(thrust == Approx(1.225 * rps * rps * std::pow(1.93, 4) * 0.9 * 0.104).epsilon(1e-3));
@@ -116,21 +139,20 @@ TEST_CASE("the torque balance settles the C172 at 2400-2700 rpm and 60-75 % powe
     Flight f(c172_xml(), 0.0, 120.0 * kt);
     f.set("controls/throttle", 0.955);
     f.fly(40.0);
-    const double n1 = f.get("propulsion/engine/rpm") / rpm;
+    const double n1 = f.out("rpm") / rpm;
     f.fly(10.0);
-    const double n2 = f.get("propulsion/engine/rpm") / rpm, power = f.get("propulsion/engine/power");
+    const double n2 = f.out("rpm") / rpm, power = f.out("power");
     INFO("120 kt SL throttle 0.955: " << n2 << " rpm, " << 100.0 * power / rated_power << " %, thrust "
-                                      << f.get("propulsion/engine/thrust") << " N, efficiency "
-                                      << f.get("propulsion/engine/efficiency"));
+                                      << f.prop("thrust") << " N, efficiency " << f.prop("efficiency"));
     CHECK(std::abs(n2 - n1) < 0.5);
     CHECK(n2 > 2400.0);
     CHECK(n2 < 2700.0);
     CHECK(power / rated_power > 0.60);
     CHECK(power / rated_power < 0.75);
-    CHECK(f.get("propulsion/engine/efficiency") == Approx(0.75).margin(0.03));
-    // The same balance from the component alone (hand-made flight view, bisection on dω/dt).
+    CHECK(f.prop("efficiency") == Approx(0.75).margin(0.03));
+    // The same balance from the aircraft put at chosen shaft speeds (bisection on dω/dt).
     Stand s;
-    s.sig("controls/throttle") = 0.955;
+    s.set("controls/throttle", 0.955);
     CHECK(s.steady_rpm(0.0, 120.0 * kt) == Approx(n2).margin(1.0));
 }
 
@@ -138,7 +160,7 @@ TEST_CASE("C172 cruise at 8000 ft, full throttle, leaned, 124 kt: the printed mo
           "[propulsion]")
 {
     Stand s;
-    s.sig("controls/mixture") = 0.57;
+    s.set("controls/mixture", 0.57);
     s.run(2700.0, 8000.0 * ft, 124.0 * kt);
     const double p2700 = s.out("power"), ff2700 = s.out("fuel-flow");
     const double n = s.steady_rpm(8000.0 * ft, 124.0 * kt);
@@ -148,13 +170,14 @@ TEST_CASE("C172 cruise at 8000 ft, full throttle, leaned, 124 kt: the printed mo
     CHECK(p2700 / rated_power == Approx(0.538).margin(0.005)); // the POH says 77 %
     CHECK(n == Approx(2515.0).margin(10.0));
     // Without friction and with the charge density MAP/T, the same propeller turns 2700 rpm at 77 %.
-    Stand c(c172_xml("<friction_coefficient>0</friction_coefficient><temperature_exponent>1</temperature_exponent>"));
-    c.sig("controls/mixture") = 0.57;
+    Stand c(c172_xml({.engine_extra = "<friction_coefficient>0</friction_coefficient>"
+                                      "<temperature_exponent>1</temperature_exponent>"}));
+    c.set("controls/mixture", 0.57);
     const double nc = c.steady_rpm(8000.0 * ft, 124.0 * kt);
     INFO("calibrated: " << nc << " rpm, " << 100.0 * c.out("power") / rated_power << " %");
     CHECK(nc == Approx(2705.0).margin(10.0));
     CHECK(c.out("power") / rated_power == Approx(0.77).margin(0.01));
-    c.sig("controls/mixture") = 1.0;
+    c.set("controls/mixture", 1.0);
     c.run(2700.0); // the rated point keeps its power (k_s of eq. 2.216)
     CHECK(c.out("power") == Approx(133.8e3).epsilon(0.002));
 }
@@ -164,84 +187,184 @@ TEST_CASE("a windmilling propeller at closed throttle and high airspeed makes dr
     Flight f(c172_xml(), 0.0, 140.0 * kt);
     f.set("controls/throttle", 0.0);
     f.fly(30.0);
-    INFO("140 kt idle: " << f.get("propulsion/engine/rpm") / rpm << " rpm, J " << f.get("propulsion/engine/advance-ratio"));
-    CHECK(f.get("propulsion/engine/thrust") < -100.0);
-    CHECK(f.get("propulsion/engine/propeller-torque") < 0.0); // the air drives the shaft
-    CHECK(f.get("propulsion/engine/efficiency") == 0.0);
-    CHECK(f.get("propulsion/engine/force-x") == Approx(f.get("propulsion/engine/thrust")));
+    INFO("140 kt idle: " << f.out("rpm") / rpm << " rpm, J " << f.prop("advance-ratio"));
+    CHECK(f.prop("thrust") < -100.0);
+    CHECK(f.prop("torque") < 0.0); // the air drives the shaft
+    CHECK(f.prop("power") < 0.0);
+    CHECK(f.out("power") < 0.0);   // ... against the engine's friction
+    CHECK(f.prop("efficiency") == 0.0);
+    CHECK(f.prop("force-x") == Approx(f.prop("thrust")));
+    CHECK(f.out("fuel-flow") == 0.0);
 }
 
 TEST_CASE("the shaft never turns backwards and a stopped propeller is finite", "[propulsion]")
 {
     Stand s;
-    s.sig("controls/throttle") = 0.0;
-    const ForceMoment fm = s.run(0.0, 0.0, 60.0); // stopped, in a 60 m/s airflow: J uses the floored n
-    CHECK(std::isfinite(s.out("advance-ratio")));
-    CHECK(fm.for_bas.allFinite());
-    CHECK(fm.mom_bas.allFinite());
+    s.set("controls/throttle", 0.0);
+    s.run(0.0, 0.0, 60.0); // stopped, in a 60 m/s airflow: J uses the floored n
+    CHECK(std::isfinite(s.prop("advance-ratio")));
+    CHECK(s.force().allFinite());
+    CHECK(s.moment().allFinite());
     CHECK(s.shaft_accel() >= 0.0);
     s.run(-5.0); // a state an RK4 stage pushed below zero reads as stopped and does not fall further
+    CHECK(s.shaft("rpm") == 0.0);
     CHECK(s.out("rpm") == 0.0);
+    CHECK(s.prop("rpm") == 0.0);
     CHECK(s.shaft_accel() >= 0.0);
+    CHECK(s.shaft_moment().norm() == 0.0); // nothing spins: no angular momentum to react to
     // No fuel, no air: friction brings the shaft to rest, never past it.
-    Flight f(c172_xml("", "", fuel_valve_attrs), 0.0, 0.0);
+    Flight f(c172_xml({.engine_attrs = fuel_valve_levers}), 0.0, 0.0);
     f.set("controls/fuel-valve", 0.0);
     for (int i = 0; i < 60; ++i) {
         f.fly(1.0);
-        REQUIRE(f.get("propulsion/engine/rpm") >= 0.0);
+        REQUIRE(f.shaft("rpm") >= 0.0);
+        REQUIRE(f.sim.state()[state_index(f.sim.vehicle(), "propulsion/crankshaft/speed")] >= -1e-9);
     }
-    CHECK(f.get("propulsion/engine/rpm") / rpm < 200.0);
+    CHECK(f.out("rpm") / rpm < 200.0);
+}
+
+TEST_CASE("the shaft's acceleration is the net torque over the inertia referred to the shaft", "[propulsion]")
+{
+    // I·dω/dt = Σ g_i·Q_i with I = I_shaft + Σ g_i²·I_i: the engine drives at g = 1, the propeller
+    // resists at g (its hub turns at g·ω, so its torque counts g times on the shaft and its inertia g²).
+    const double i_shaft = 0.5;
+    for (double g : {1.0, 0.5}) {
+        Stand s(geared_xml(g, i_shaft));
+        for (double speed : {800.0, 2000.0, 2700.0, 3500.0}) {
+            s.run(speed, 0.0, 30.0);
+            INFO("g = " << g << ", " << speed << " rpm");
+            CHECK(s.shaft("rpm") == Approx(speed * rpm));
+            CHECK(s.out("rpm") == Approx(speed * rpm));     // the engine at gear 1
+            CHECK(s.prop("rpm") == Approx(g * speed * rpm)); // the propeller at gear g
+            const double q_e = s.out("engine-torque"), q_p = s.prop("torque");
+            const double inertia = i_shaft + engine_inertia + g * g * propeller_inertia;
+            CHECK(s.shaft_accel() == Approx((q_e - g * q_p) / inertia).epsilon(1e-12));
+        }
+    }
+    // The propeller at half speed absorbs a quarter of the torque: the same engine runs much faster.
+    Stand direct(geared_xml(1.0, i_shaft)), reduced(geared_xml(0.5, i_shaft));
+    const double n1 = direct.steady_rpm(0.0, 0.0), n2 = reduced.steady_rpm(0.0, 0.0);
+    INFO("static: " << n1 << " rpm direct, " << n2 << " rpm through a 0.5 gear");
+    CHECK(n2 > n1 + 300.0);
+    CHECK(reduced.prop("torque") * 0.5 == Approx(reduced.out("engine-torque")).epsilon(1e-3));
+}
+
+TEST_CASE("a reduction gear flies the same wherever the shaft is taken", "[propulsion]")
+{
+    // The engine on the crankshaft with the propeller at half its speed, or on a propeller shaft turning
+    // at half the crankshaft's speed with the engine geared up 2:1: one machine, two descriptions.
+    Flight crank(geared_xml(0.5, 0.0), 0.0, 0.0);
+    Flight prop(sub(c172_xml({.engine_extra = "<gear_ratio>2</gear_ratio>"}), "2000</initial_rpm>", "1000</initial_rpm>"),
+                0.0, 0.0);
+    for (int i = 0; i < 5; ++i) {
+        crank.fly(2.0);
+        prop.fly(2.0);
+        CHECK(prop.out("rpm") == Approx(crank.out("rpm")).epsilon(1e-11));
+        CHECK(prop.prop("rpm") == Approx(crank.prop("rpm")).epsilon(1e-11));
+        CHECK(prop.prop("thrust") == Approx(crank.prop("thrust")).epsilon(1e-11));
+        CHECK(prop.shaft("rpm") == Approx(0.5 * crank.shaft("rpm")).epsilon(1e-11));
+        CHECK(prop.shaft_accel() == Approx(0.5 * crank.shaft_accel()).epsilon(1e-9).margin(1e-9));
+        // With no inertia on the shafts themselves, the angular momentum is the same too.
+        CHECK((prop.shaft_moment() - crank.shaft_moment()).norm() < 1e-9 * (1.0 + crank.shaft_moment().norm()));
+    }
+    // Settled: no power is lost in the gear.
+    crank.fly(20.0);
+    CHECK(crank.prop("power") == Approx(crank.out("power")).epsilon(1e-4));
+    CHECK(crank.prop("torque") == Approx(2.0 * crank.out("engine-torque")).epsilon(1e-4));
 }
 
 TEST_CASE("the torque reaction rolls the airframe against a clockwise propeller", "[propulsion]")
 {
-    // Angular momentum of airframe + rotor: the airframe takes −(Q_prop + dh/dt) about the spin axis,
-    // which with g = 1 is −Q_engine at any shaft speed, steady or not.
-    Stand s;
-    for (double speed : {1200.0, 2314.0, 2700.0}) {
-        const ForceMoment fm = s.run(speed);
-        CHECK(fm.mom_bas.x() == Approx(-s.out("engine-torque")).epsilon(1e-9));
-        CHECK(fm.mom_bas.x() < 0.0); // clockwise seen from behind: the airframe rolls left
-        CHECK(fm.mom_bas.y() == Approx(0.0).margin(1e-9)); // thrust on the axis: no pitching arm
+    // Angular momentum of airframe + rotor: the only outside torque about the spin axis is the air's on
+    // the propeller, so the airframe takes −(Q_p + dh/dt). With every part at g = 1, the propeller's −Q_p
+    // plus the shaft's −dh/dt = −(Q_e − Q_p) is −Q_e at any shaft speed, steady or not, whatever the
+    // shaft's own inertia.
+    for (double i_shaft : {0.0, 1.5}) {
+        Stand s(geared_xml(1.0, i_shaft));
+        for (double speed : {1200.0, 2314.0, 2700.0}) {
+            s.run(speed);
+            const Vec3 m = s.moment();
+            INFO("I_shaft " << i_shaft << ", " << speed << " rpm");
+            CHECK(s.prop_moment().x() == Approx(-s.prop("torque")).epsilon(1e-12));
+            CHECK(m.x() == Approx(-s.out("engine-torque")).epsilon(1e-9));
+            CHECK(m.x() < 0.0);                    // clockwise seen from behind: the airframe rolls left
+            CHECK(m.y() == Approx(0.0).margin(1e-9)); // thrust on the axis: no pitching arm
+            CHECK(m.z() == Approx(0.0).margin(1e-9));
+        }
     }
-    Stand ccw(sub(c172_xml(), "rotation=\"clockwise\"", "rotation=\"counterclockwise\""));
-    const double roll = ccw.run(2314.0).mom_bas.x();
-    CHECK(roll == Approx(ccw.out("engine-torque")).epsilon(1e-9));
-    CHECK(roll > 0.0);
+    // In steady running (here static, full throttle, flown until settled) the total is −Q_e.
+    Flight f(c172_xml(), 0.0, 0.0);
+    f.fly(30.0);
+    CHECK(std::abs(f.shaft_accel()) < 1e-3);
+    CHECK(f.moment().x() == Approx(-f.out("engine-torque")).epsilon(1e-6));
+    CHECK(f.shaft_moment().norm() < 1e-2); // the shaft's reaction has died away with dω/dt
+    // Both counterclockwise: the airframe rolls right.
+    const std::string ccw = "rotation=\"counterclockwise\"";
+    Stand c(c172_xml({.shaft_attrs = ccw, .prop_attrs = ccw}));
+    c.run(2314.0);
+    CHECK(c.moment().x() == Approx(c.out("engine-torque")).epsilon(1e-9));
+    CHECK(c.moment().x() > 0.0);
+    // Through a gear the airframe takes the propeller's torque, Q_e/g when steady: the gear case carries
+    // the difference. At any speed: −(Q_p + dω/dt·(I_shaft + I_e + g·I_p)).
+    const double g = 0.5, i_shaft = 0.5;
+    Stand r(geared_xml(g, i_shaft));
+    for (double speed : {1500.0, 2600.0}) {
+        r.run(speed);
+        const double h_per_omega = i_shaft + engine_inertia + g * propeller_inertia;
+        CHECK(r.moment().x() == Approx(-(r.prop("torque") + r.shaft_accel() * h_per_omega)).epsilon(1e-9));
+    }
+    r.steady_rpm(0.0, 0.0);
+    CHECK(r.moment().x() == Approx(-r.out("engine-torque") / g).epsilon(1e-3));
 }
 
 TEST_CASE("a clockwise propeller pitched up yaws the nose right (gyroscopic moment −Ω × h)", "[propulsion]")
 {
     // Derivation: h = I_h·ω·x̂ turns with the body; keeping it so takes dh/dt = Ω × h from the airframe.
     // With Ω = q·ŷ, q > 0 (nose up): Ω × h = q·I_h·ω·(ŷ × x̂) = −q·I_h·ω·ẑ, so the airframe feels
-    // −Ω × h = +q·I_h·ω·ẑ: a positive yawing moment, nose right. I_h = 2.0 + 0.8 kg·m² (engine + propeller).
-    Stand s;
+    // −Ω × h = +q·I_h·ω·ẑ: a positive yawing moment, nose right. I_h = I_shaft + I_e + g·I_p: each part's
+    // inertia times its speed over the shaft's.
     const double q = 0.2, speed = 2400.0;
-    const Vec3 still = s.run(speed).mom_bas;
-    const Vec3 gyro = s.run(speed, 0.0, 0.0, Vec3(0.0, q, 0.0)).mom_bas - still;
-    CHECK(gyro.z() == Approx(q * 2.8 * speed * rpm).epsilon(1e-9));
-    CHECK(gyro.z() > 0.0);
-    CHECK(gyro.x() == Approx(0.0).margin(1e-9));
-    CHECK(gyro.y() == Approx(0.0).margin(1e-9));
-    // Yawing right (r > 0) pitches the nose down; rolling about the spin axis does nothing.
-    CHECK((s.run(speed, 0.0, 0.0, Vec3(0.0, 0.0, q)).mom_bas - still).y() == Approx(-q * 2.8 * speed * rpm));
-    CHECK((s.run(speed, 0.0, 0.0, Vec3(q, 0.0, 0.0)).mom_bas - still).norm() == Approx(0.0).margin(1e-9));
+    for (const auto& [g, i_shaft] : {std::pair{1.0, 0.0}, std::pair{1.0, 0.5}, std::pair{0.5, 0.5}}) {
+        INFO("g = " << g << ", I_shaft = " << i_shaft);
+        const double i_h = i_shaft + engine_inertia + g * propeller_inertia;
+        Stand s(geared_xml(g, i_shaft));
+        s.run(speed);
+        const Vec3 still = s.moment(), still_prop = s.prop_moment();
+        const double accel = s.shaft_accel();
+        s.run(speed, 0.0, 0.0, Vec3(0.0, q, 0.0));
+        CHECK(s.shaft_accel() == accel);                      // the rate changes no torque ...
+        CHECK((s.prop_moment() - still_prop).norm() < 1e-9); // ... nor the propeller's loads: all is the shaft's
+        const Vec3 gyro = s.moment() - still;
+        const Vec3 expected = -Vec3(0.0, q, 0.0).cross(i_h * speed * rpm * Vec3::UnitX());
+        CHECK((gyro - expected).norm() < 1e-9 * expected.norm());
+        CHECK(gyro.z() == Approx(q * i_h * speed * rpm).epsilon(1e-9));
+        CHECK(gyro.z() > 0.0);
+        // Yawing right (r > 0) pitches the nose down; rolling about the spin axis does nothing.
+        s.run(speed, 0.0, 0.0, Vec3(0.0, 0.0, q));
+        CHECK((s.moment() - still).y() == Approx(-q * i_h * speed * rpm).epsilon(1e-9));
+        s.run(speed, 0.0, 0.0, Vec3(q, 0.0, 0.0));
+        CHECK((s.moment() - still).norm() == Approx(0.0).margin(1e-9));
+    }
 }
 
 TEST_CASE("the thrust acts along the thrust axis at the hub", "[propulsion]")
 {
-    Stand s(sub(c172_xml("", "<direction>1 0 0.1</direction>"), "2.06 0 0", "2.06 0.3 -0.5"));
-    const ForceMoment fm = s.run(2300.0);
-    const Vec3 axis = Vec3(1.0, 0.0, 0.1).normalized(), r(2.06, 0.3, -0.5);
-    CHECK((fm.for_bas - s.out("thrust") * axis).norm() < 1e-9);
-    const Vec3 reaction = -s.out("engine-torque") * axis; // clockwise about the axis
-    CHECK((fm.mom_bas - r.cross(fm.for_bas) - reaction).norm() < 1e-6);
-    CHECK(s.out("moment-m") == Approx(fm.mom_bas.y()));
+    const std::string axis = "<direction>1 0 0.1</direction>";
+    Stand s(sub(c172_xml({.shaft_extra = axis, .prop_extra = axis}), "2.06 0 0", "2.06 0.3 -0.5"));
+    s.run(2300.0);
+    const Vec3 n = Vec3(1.0, 0.0, 0.1).normalized(), r(2.06, 0.3, -0.5);
+    const Vec3 f = s.force();
+    CHECK((f - s.prop("thrust") * n).norm() < 1e-9);
+    // The propeller's own moment: r × T and the air's torque on the disc, −Q·s.
+    CHECK((s.prop_moment() - r.cross(f) + s.prop("torque") * n).norm() < 1e-9);
+    // With the shaft's reaction, −Q_e about the axis (g = 1, all turning the same way).
+    CHECK((s.moment() - r.cross(f) + s.out("engine-torque") * n).norm() < 1e-6);
+    CHECK(s.prop("moment-m") == Approx(s.prop_moment().y()));
 }
 
 TEST_CASE("a 2-D coefficient table is read at the blade pitch", "[propulsion]")
 {
-    std::string xml = c172_xml("", "<pitch unit=\"deg\">20</pitch>");
+    std::string xml = c172_xml({.prop_extra = "<pitch unit=\"deg\">20</pitch>"});
     const std::string from = "<breakpoints of=\"advance_ratio\">0 0.1";
     const auto at = xml.find(from);
     const auto end = xml.find("</thrust_coefficient>", at);
@@ -255,80 +378,157 @@ TEST_CASE("a 2-D coefficient table is read at the blade pitch", "[propulsion]")
     Stand s(xml);
     s.run(2000.0);
     const double rps = 2000.0 / 60.0;
-    const double rho = s.atmosphere.at_geometric_height(0.0).density;
-    CHECK(s.out("thrust") == Approx(rho * rps * rps * std::pow(1.93, 4) * 0.9 * 0.10).epsilon(1e-9));
+    const double rho = s.air(0.0).density;
+    CHECK(s.prop("thrust") == Approx(rho * rps * rps * std::pow(1.93, 4) * 0.9 * 0.10).epsilon(1e-9));
     require_load_error(sub(c172_xml(), from, "<breakpoints of=\"pitch\" unit=\"deg\">20</breakpoints>" + from),
-                       "<thrust_coefficient>", "must be of=\"advance_ratio\"");
-    require_load_error(sub(xml, "<pitch unit=\"deg\">20</pitch>", ""), "<propeller>",
-                       "missing required element <pitch>");
+                       "<thrust_coefficient>", "must be of=\"advance_ratio\"", at_propeller);
+    require_load_error(sub(xml, "<pitch unit=\"deg\">20</pitch>", ""), at_propeller,
+                       "missing required element <pitch>", at_propeller);
 }
 
 TEST_CASE("the shaft speed starts from <initial_rpm> or a script's <initial><state>", "[propulsion]")
 {
     Flight f(c172_xml(), 0.0, 0.0);
-    CHECK(f.get("propulsion/engine/rpm") == Approx(2000.0 * rpm));
+    CHECK(f.shaft("rpm") == Approx(2000.0 * rpm));
+    CHECK(f.out("rpm") == Approx(2000.0 * rpm));
     const auto& states = f.sim.vehicle().component_state_info;
-    REQUIRE(states.size() == 1);
-    CHECK(states[0].name == "propulsion/engine/shaft-speed");
+    REQUIRE(states.size() == 1); // the shaft's: neither the engine nor the propeller has a state
+    CHECK(states[0].name == "propulsion/crankshaft/speed");
     CHECK(states[0].dim == dim::angular_velocity);
+    // Without <initial_rpm> the shaft starts at rest.
+    Flight rest(sub(c172_xml(), "<initial_rpm unit=\"rpm\">2000</initial_rpm>", ""), 0.0, 0.0);
+    CHECK(rest.shaft("rpm") == 0.0);
 
-    const fs::path aircraft = write_temp(c172_xml());
-    const fs::path script = aircraft.parent_path() / "script.xml";
-    std::ofstream(script) << R"(<?xml version="1.0"?>
+    const test::TempDir dir("propulsion");
+    dir.write("aircraft.xml", geared_xml(0.5, 0.0));
+    const auto script = dir.write("script.xml", R"(<?xml version="1.0"?>
 <script name="engine start">
   <aircraft file="aircraft.xml"/>
-  <initial><state name="propulsion/engine/shaft-speed" unit="rpm">2450</state></initial>
+  <initial><state name="propulsion/crankshaft/speed" unit="rpm">2450</state></initial>
   <run step="0.01 s" end="1 s"/>
 </script>
-)";
-    const Scenario sc = load_scenario(script, propulsion_registry());
+)");
+    const Scenario sc = load_scenario(script, test::builtin_registry());
     Simulation sim(sc.vehicle, sc.environment, sc.step);
     sim.reset(sc.initial);
     CHECK(sim.signal(*sc.vehicle->signals.find("propulsion/engine/rpm")) == Approx(2450.0 * rpm));
+    CHECK(sim.signal(*sc.vehicle->signals.find("propulsion/propeller/rpm")) == Approx(0.5 * 2450.0 * rpm));
 }
 
 TEST_CASE("a component declared after the engine reads its fuel flow by name", "[propulsion]")
 {
     // A stand-in for a fuel tank: it only asks for the signal at load, as a tank would.
     struct Probe final : Component {
-        Probe() : Component("fuel_probe", "probe", ForceGroup::other) {}
+        Probe() : Component("fuel_probe", "probe", Loads::other) {}
         void evaluate(const FlightView&, const ComponentIo&, ForceMoment&) const override {}
     };
-    Registry r = propulsion_registry();
+    Registry r = test::builtin_registry();
     r.add("fuel_probe", [](const XmlNode& node, BuildContext& ctx) -> std::unique_ptr<Component> {
         ctx.read_signal(node, node.required_attribute("reads"));
         return std::make_unique<Probe>();
     }, "test");
-    const std::string probe = R"(<fuel_probe name="probe" reads="propulsion/engine/fuel-flow"/>)";
-    CHECK_NOTHROW(load_vehicle(write_temp(c172_xml("", "", R"(throttle="controls/throttle" mixture="controls/mixture")", probe)), r));
+    const auto probe = [](const std::string& signal) {
+        return c172_xml({.after = R"(<fuel_probe name="probe" reads=")" + signal + R"("/>)"});
+    };
+    CHECK_NOTHROW(test::load_text(probe("propulsion/engine/fuel-flow"), r));
+    CHECK_NOTHROW(test::load_text(probe("propulsion/crankshaft/rpm"), r));
+    CHECK_NOTHROW(test::load_text(probe("propulsion/propeller/thrust"), r));
+    // The shaft's acceleration and moments are found after every component's loads, as the load totals:
+    // no component may read them.
+    for (const char* late : {"propulsion/crankshaft/acceleration", "propulsion/crankshaft/moment-n"})
+        require_load_error(probe(late), "<fuel_probe", "is computed from what the components return",
+                           "<fuel_probe name=\"probe\">", r);
 }
 
 TEST_CASE("bad <piston_engine> inputs are located errors", "[propulsion][bad-input]")
 {
-    require_load_error(sub(c172_xml(), "<diameter unit=\"m\">1.93</diameter>", ""), "<propeller>",
-                       "missing required element <diameter>");
+    require_load_error(c172_xml({.engine_attrs = R"(throttle="controls/throttel" mixture="controls/mixture")"}),
+                       "<piston_engine", "unknown signal 'controls/throttel'");
+    require_load_error(c172_xml({.engine_attrs = R"(throttle="controls/throttle")"}), "<piston_engine",
+                       "missing required attribute 'mixture'");
+    require_load_error(sub(c172_xml(), "<piston_engine name=\"engine\" shaft=\"crankshaft\"", "<piston_engine name=\"engine\""),
+                       "<piston_engine", "missing required attribute 'shaft'");
+    require_load_error(sub(c172_xml(), "2.0</inertia>", "-2.0</inertia>"), "<piston_engine name=\"engine\">/<inertia>",
+                       "not negative");
+    require_load_error(c172_xml({.engine_extra = "<gear_ratio>0</gear_ratio>"}), "<gear_ratio>", "must be positive");
+    require_load_error(c172_xml({.engine_extra = "<idle_map_ratio>1.5</idle_map_ratio>"}), "<idle_map_ratio>",
+                       "between 0 and 1");
+    require_load_error(sub(c172_xml(), "g/W*h", "g/W"), "<sfc>", "expected a unit of");
+    // The parts that moved out of <piston_engine> are unknown there now.
+    require_load_error(c172_xml({.engine_extra = "<gearbox_inertia unit=\"kg*m2\">1</gearbox_inertia>"}),
+                       "<piston_engine", "unknown element <gearbox_inertia>");
+    require_load_error(c172_xml({.engine_extra = "<initial_rpm unit=\"rpm\">2000</initial_rpm>"}), "<piston_engine",
+                       "unknown element <initial_rpm>");
+}
+
+TEST_CASE("bad <propeller> inputs are located errors", "[propulsion][bad-input]")
+{
+    require_load_error(sub(c172_xml(), "<diameter unit=\"m\">1.93</diameter>", ""), at_propeller,
+                       "missing required element <diameter>", at_propeller);
 
     std::string empty_ct = c172_xml();
     const auto a = empty_ct.find("<values>0.104"), b = empty_ct.find("</values>", a);
     empty_ct.replace(a, b - a, "<values>");
-    require_load_error(empty_ct, "<thrust_coefficient>/<values>", "empty table");
+    require_load_error(empty_ct, "<thrust_coefficient>/<values>", "empty table", at_propeller);
 
     std::string no_cp = c172_xml();
     const auto c = no_cp.find("<power_coefficient>"), d = no_cp.find("</power_coefficient>") + 20;
     no_cp.erase(c, d - c);
-    require_load_error(no_cp, "<propeller>", "missing required element <power_coefficient>");
+    require_load_error(no_cp, at_propeller, "missing required element <power_coefficient>", at_propeller);
 
-    require_load_error(sub(c172_xml(), "2.0</inertia>", "-2.0</inertia>"), "<inertia>", "must not be negative");
-    require_load_error(sub(c172_xml(), "0.8</inertia>", "-0.8</inertia>"), "<propeller>/<inertia>",
-                       "must not be negative");
-    require_load_error(c172_xml("", "", R"(throttle="controls/throttel" mixture="controls/mixture")"),
-                       "<piston_engine", "unknown signal 'controls/throttel'");
-    require_load_error(c172_xml("", "<direction>0 0 0</direction>"), "<direction>", "zero vector");
-    require_load_error(c172_xml("<gear_ratio>0</gear_ratio>"), "<gear_ratio>", "must be positive");
-    require_load_error(c172_xml("<idle_map_ratio>1.5</idle_map_ratio>"), "<idle_map_ratio>", "between 0 and 1");
-    require_load_error(c172_xml("", "", R"(throttle="controls/throttle")"), "<piston_engine",
-                       "missing required attribute 'mixture'");
-    require_load_error(sub(c172_xml(), "g/W*h", "g/W"), "<sfc>", "expected a unit of");
+    require_load_error(sub(c172_xml(), "0.8</inertia>", "-0.8</inertia>"), at_propeller + "/<inertia>",
+                       "must not be negative", at_propeller);
+    require_load_error(c172_xml({.prop_extra = "<direction>0 0 0</direction>"}), "<direction>", "zero vector",
+                       at_propeller);
+    require_load_error(c172_xml({.prop_extra = "<gear_ratio>0</gear_ratio>"}), at_propeller + "/<gear_ratio>",
+                       "must be positive", at_propeller);
+    require_load_error(c172_xml({.prop_extra = "<gear_ratio>-2</gear_ratio>"}), at_propeller + "/<gear_ratio>",
+                       "must be positive", at_propeller);
+    require_load_error(c172_xml({.prop_attrs = R"(rotation="left")"}), at_propeller, "rotation", at_propeller);
+    require_load_error(sub(c172_xml(), "shaft=\"crankshaft\" rotation", "rotation"), at_propeller,
+                       "missing required attribute 'shaft'", at_propeller);
+}
+
+TEST_CASE("bad <shaft> inputs and links are located errors", "[propulsion][bad-input]")
+{
+    // A component on a shaft that is not there: named at that component, with the shaft's name.
+    require_load_error(sub(c172_xml(), "shaft=\"crankshaft\" throttle", "shaft=\"nope\" throttle"), "<piston_engine",
+                       "no shaft named 'nope'");
+    require_load_error(sub(c172_xml(), "shaft=\"crankshaft\" rotation", "shaft=\"nope\" rotation"), at_propeller,
+                       "no shaft named 'nope'", at_propeller);
+    require_load_error(sub(c172_xml(), "shaft=\"crankshaft\" rotation", "shaft=\"nope\" rotation"), at_propeller,
+                       "shafts: crankshaft", at_propeller);
+    // A shaft declared below the engine is not there yet when the engine is built.
+    {
+        std::string xml = c172_xml();
+        const auto from = xml.find("    <shaft name=\"crankshaft\""), to = xml.find("</shaft>") + 9;
+        const std::string shaft = xml.substr(from, to - from);
+        xml.erase(from, to - from);
+        require_load_error(sub(xml, "  </components>", shaft + "  </components>"), "<piston_engine",
+                           "no shaft named 'crankshaft'");
+    }
+    // A shaft that turns nothing fails at that shaft.
+    require_load_error(c172_xml({.before = R"(<shaft name="spare"><inertia unit="kg*m2">1</inertia></shaft>)"}),
+                       "<shaft name=\"spare\">", "turns nothing", "<shaft name=\"spare\">");
+    // Neither the shaft nor anything on it has inertia: dω/dt would be infinite.
+    require_load_error(sub(sub(c172_xml(), "<inertia unit=\"kg*m2\">2.0</inertia>", ""),
+                           "<inertia unit=\"kg*m2\">0.8</inertia>", ""),
+                       at_shaft, "has no inertia", at_shaft);
+    // ... but any one of them is enough.
+    CHECK_NOTHROW(load(sub(sub(geared_xml(1.0, 0.3), "<inertia unit=\"kg*m2\">2.0</inertia>", ""),
+                           "<inertia unit=\"kg*m2\">0.8</inertia>", "")));
+    require_load_error(c172_xml({.shaft_extra = "<inertia unit=\"kg*m2\">-1</inertia>"}), at_shaft + "/<inertia>",
+                       "not negative", at_shaft);
+    require_load_error(c172_xml({.shaft_extra = "<direction>0 0 0</direction>"}), at_shaft + "/<direction>",
+                       "zero vector", at_shaft);
+    require_load_error(sub(c172_xml(), "2000</initial_rpm>", "-100</initial_rpm>"), at_shaft + "/<initial_rpm>",
+                       "not negative", at_shaft);
+    require_load_error(c172_xml({.shaft_attrs = R"(rotation="widdershins")"}), at_shaft, "rotation", at_shaft);
+    require_load_error(c172_xml({.shaft_extra = "<gear_ratio>2</gear_ratio>"}), at_shaft,
+                       "unknown element <gear_ratio>", at_shaft);
+    // Two components may not share a name, shafts included.
+    require_load_error(sub(c172_xml(), "<shaft name=\"crankshaft\"", "<shaft name=\"engine\""), "<piston_engine",
+                       "already exists");
 }
 
 TEST_CASE("a throttle map sets the manifold pressure in proportion, with the printed full-throttle drop", "[propulsion]")
@@ -341,7 +541,7 @@ TEST_CASE("a throttle map sets the manifold pressure in proportion, with the pri
     CHECK(mapped_manifold_pressure(1.0, 0.0, p0, k_idle) == Approx(p0));
 }
 
-TEST_CASE("the lever settings are held through a step when both levers are constant over it, and fly the same",
+TEST_CASE("the lever settings are held in the step cache when both levers are constant over a step, and fly the same",
           "[propulsion]")
 {
     // A rate limiter reads the stage's time, so a throttle through it is not constant over a step; with
@@ -349,17 +549,17 @@ TEST_CASE("the lever settings are held through a step when both levers are const
     const std::string limiter = R"(<rate_limiter name="lever"><input>controls/throttle</input>)"
                                 R"(<rising unit="1/s">1e6</rising><falling unit="1/s">1e6</falling></rate_limiter>)";
     const auto held = load(c172_xml());
-    const auto followed = load(sub(c172_xml("", "", R"(throttle="fcs/lever" mixture="controls/mixture")"),
-                                   "<piston_engine", limiter + "\n    <piston_engine"));
-    const auto engine_of = [](const Vehicle& v) -> const Component& {
-        for (const auto& c : v.components)
-            if (c->name() == "engine")
-                return *c;
+    const auto followed =
+        load(c172_xml({.engine_attrs = R"(throttle="fcs/lever" mixture="controls/mixture")", .before = limiter}));
+    const auto engine_layout = [](const Vehicle& v) -> const ComponentLayout& {
+        for (std::size_t i = 0; i < v.components.size(); ++i)
+            if (v.components[i]->name() == "engine")
+                return v.layout[i];
         FAIL("no engine");
-        return *v.components.front();
+        return v.layout.front();
     };
-    REQUIRE(engine_of(*held).held_count == 3);
-    REQUIRE(engine_of(*followed).held_count == 0);
+    REQUIRE(engine_layout(*held).cache_count == 3);
+    REQUIRE(engine_layout(*followed).cache_count == 0);
 
     InitialConditions ic;
     ic.position.h = 500.0;
@@ -380,4 +580,37 @@ TEST_CASE("the lever settings are held through a step when both levers are const
         REQUIRE(a.signal(rpm_a) == Approx(b.signal(rpm_b)).epsilon(1e-13));
     }
     CHECK(a.signal(rpm_a) < 2000.0 * rpm); // the closed throttle slowed the shaft from its initial 2000 rpm
+}
+
+TEST_CASE("the derived schedule and the step cache change nothing: geared shaft flown unscheduled, to the bit",
+          "[propulsion]")
+{
+    // Gears, a shaft inertia, a body rate (gyroscopic moments) and lever movements between steps.
+    const auto vehicle = load(geared_xml(0.5, 0.4, {.engine_attrs = fuel_valve_levers}));
+    InitialConditions ic;
+    ic.position.h = 1000.0;
+    ic.velocity_kind = InitialConditions::VelocityKind::airspeed;
+    ic.true_airspeed = 50.0;
+    ic.rates_bas = Vec3(0.05, 0.1, -0.08);
+    Simulation a(vehicle, weightless(), 0.01), b(vehicle, weightless(), 0.01, Schedule::unscheduled);
+    a.reset(ic);
+    b.reset(ic);
+    const auto id = [&](const char* name) { return *vehicle->signals.find(name); };
+    const SignalId throttle = id("controls/throttle"), mixture = id("controls/mixture");
+    const SignalId outputs[] = {id("propulsion/engine/rpm"),          id("propulsion/engine/power"),
+                                id("propulsion/propeller/thrust"),    id("propulsion/propeller/torque"),
+                                id("propulsion/crankshaft/rpm"),      id("propulsion/crankshaft/acceleration"),
+                                id("propulsion/crankshaft/moment-l"), id("propulsion/crankshaft/moment-n"),
+                                id("propulsion/propeller/moment-m")};
+    for (int i = 0; i < 200; ++i) {
+        const double t = i < 60 ? 1.0 : i < 120 ? 0.3 : 0.8, m = i < 150 ? 1.0 : 0.6;
+        for (Simulation* s : {&a, &b}) {
+            s->set_input(throttle, t);
+            s->set_input(mixture, m);
+            REQUIRE(s->step());
+        }
+        REQUIRE(a.state() == b.state());
+    }
+    for (SignalId o : outputs)
+        CHECK(a.signal(o) == b.signal(o));
 }

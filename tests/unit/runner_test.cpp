@@ -6,10 +6,8 @@
 #include "script/runner.h"
 #include "script/scenario.h"
 #include "sim/simulation.h"
-#include "temp_files.h"
+#include "test_kit.h"
 
-#include <atomic>
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -21,24 +19,14 @@ namespace fs = std::filesystem;
 namespace {
 
 using kestrel::test::TempDir;
-using kestrel::test::write_file;
 
 // A 10 kg ball with one input, test/x, which scales its drag coefficient.
-const char* const aircraft_xml = R"(<?xml version="1.0"?>
-<aircraft name="runner test ball">
-  <mass>
-    <total unit="kg">10</total>
-    <inertia unit="kg*m2"><ixx>1</ixx><iyy>1</iyy><izz>1</izz></inertia>
-  </mass>
-  <inputs><signal name="test/x" unit="" initial="0"/></inputs>
-  <components>
-    <aerodynamics name="ball">
+const std::string ball_xml = test::aircraft_xml({.name = "runner test ball",
+                                                 .inputs = R"(<signal name="test/x" unit="" initial="0"/>)",
+                                                 .components = R"(    <aerodynamics name="ball">
       <reference_area unit="m2">0.1</reference_area>
       <drag><constant>0.2</constant><derivative of="test/x">10</derivative></drag>
-    </aerodynamics>
-  </components>
-</aircraft>
-)";
+    </aerodynamics>)"});
 
 const char* const outputs_xml = R"(
   <output file="slow.csv" rate="10 Hz">
@@ -78,8 +66,8 @@ struct Run {
 
 Run run_in(const TempDir& dir, const std::string& script_text, const std::string& out = "out")
 {
-    write_file(dir.path / "ball.xml", aircraft_xml);
-    const Scenario s = load_scenario(write_file(dir.path / "script.xml", script_text));
+    dir.write("ball.xml", ball_xml);
+    const Scenario s = load_scenario(dir.write("script.xml", script_text));
     Simulation sim(s.vehicle, s.environment, s.step);
     return {run_scenario(s, sim, dir.path / out, nullptr), dir.path / out};
 }

@@ -5,10 +5,9 @@
 
 #include "components/registry.h"
 #include "sim/simulation.h"
-#include "temp_files.h"
-#include "xml/document.h"
+#include "test_kit.h"
 
-#include <filesystem>
+#include <string>
 #include <vector>
 
 using namespace kestrel;
@@ -25,7 +24,7 @@ struct Seen {
 class HoldProbe final : public Component {
 public:
     HoldProbe(const XmlNode& node, BuildContext& ctx, std::vector<Seen>& seen)
-        : Component("hold_probe", "probe", ForceGroup::other), seen_(seen)
+        : Component("hold_probe", "probe", Loads::other), seen_(seen)
     {
         held_ = ctx.read_signal(node, "fcs/held");
         followed_ = ctx.read_signal(node, "fcs/followed");
@@ -42,33 +41,33 @@ private:
     SignalId held_ = 0, followed_ = 0;
 };
 
-const char* aircraft = R"x(<?xml version="1.0"?>
-<aircraft name="sampled gains">
-  <mass><total unit="kg">100</total><inertia unit="kg*m2"><ixx>10</ixx><iyy>10</iyy><izz>10</izz></inertia></mass>
-  <components>
-    <gain name="held" sampling="step"><input>rates/q</input><gain>1</gain></gain>
-    <gain name="followed" sampling="stage"><input>rates/q</input><gain>1</gain></gain>
-    <hold_probe/>
-  </components>
-</aircraft>
-)x";
+// 100 kg with `components`.
+std::string aircraft(const std::string& components)
+{
+    return test::aircraft_xml(
+        {.mass =
+             R"(<total unit="kg">100</total><inertia unit="kg*m2"><ixx>10</ixx><iyy>10</iyy><izz>10</izz></inertia>)",
+         .components = components});
+}
 
 } // namespace
 
 TEST_CASE("a sampled control law holds the value of each step's end through the next step's stages",
           "[fcs][sampled]")
 {
-    const test::TempDir dir("sampled");
     std::vector<Seen> seen;
-    Registry registry;
-    register_builtin_components(registry);
+    Registry registry = test::builtin_registry();
     registry.add(
         "hold_probe",
         [&seen](const XmlNode& node, BuildContext& ctx) -> std::unique_ptr<Component> {
             return std::make_unique<HoldProbe>(node, ctx, seen);
         },
         "test probe");
-    const auto vehicle = load_vehicle(test::write_file(dir.path / "sampled.xml", aircraft), registry);
+    const auto vehicle =
+        test::load_text(aircraft(R"(    <gain name="held" sampling="step"><input>rates/q</input><gain>1</gain></gain>
+    <gain name="followed" sampling="stage"><input>rates/q</input><gain>1</gain></gain>
+    <hold_probe/>)"),
+                        registry);
     Simulation sim(vehicle, Environment{}, 0.01);
     InitialConditions ic;
     ic.position.h = 1000.0;
@@ -99,30 +98,22 @@ TEST_CASE("a sampled control law holds the value of each step's end through the 
 TEST_CASE("a sampled law is constant over a step and the derived signals only it reads leave the stages",
           "[fcs][sampled]")
 {
-    const test::TempDir dir("sampled-reads");
-    const auto path = test::write_file(dir.path / "reads.xml", R"x(<?xml version="1.0"?>
-<aircraft name="sampled reads">
-  <mass><total unit="kg">100</total><inertia unit="kg*m2"><ixx>10</ixx><iyy>10</iyy><izz>10</izz></inertia></mass>
-  <components>
-    <sum name="pitch-error" unit="rad" sampling="step"><input weight="-1">attitude/pitch</input></sum>
+    const auto vehicle = test::load_text(aircraft(
+        R"(    <sum name="pitch-error" unit="rad" sampling="step"><input weight="-1">attitude/pitch</input></sum>
     <gain name="pitch-command" unit="rad"><input>fcs/pitch-error</input><gain>2</gain></gain>
     <aerodynamics name="aero" axes="body">
       <reference_area unit="m2">1</reference_area>
       <chord unit="m">1</chord>
       <pitch><derivative of="fcs/pitch-command" unit="1/rad">0.01</derivative></pitch>
-    </aerodynamics>
-  </components>
-</aircraft>
-)x");
-    const auto vehicle = load_vehicle(path);
-    const auto& c = vehicle->components;
+    </aerodynamics>)"));
+    const auto& c = vehicle->layout;
     REQUIRE(c.size() == 3);
-    CHECK(c[0]->sampled());
-    CHECK(c[0]->step_constant);
-    CHECK(!c[0]->in_stages);
-    CHECK(c[1]->step_constant); // fed by a sampled law only
-    CHECK(!c[1]->in_stages);
-    CHECK(c[2]->in_stages); // a force
+    CHECK(vehicle->components[0]->sampled());
+    CHECK(c[0].step_constant);
+    CHECK(!c[0].in_stages);
+    CHECK(c[1].step_constant); // fed by a sampled law only
+    CHECK(!c[1].in_stages);
+    CHECK(c[2].in_stages); // a force
     const SignalId pitch = vehicle->core.pitch;
     CHECK(vehicle->read_by_components[pitch] == 1);
     CHECK(vehicle->read_in_stages[pitch] == 0);
@@ -133,22 +124,9 @@ TEST_CASE("a sampled law is constant over a step and the derived signals only it
 
 TEST_CASE("a sampling other than stage or step fails at its element, naming both", "[fcs][sampled]")
 {
-    const test::TempDir dir("sampled-bad");
-    const auto path = test::write_file(dir.path / "bad.xml", R"x(<?xml version="1.0"?>
-<aircraft name="bad sampling">
-  <mass><total unit="kg">100</total><inertia unit="kg*m2"><ixx>10</ixx><iyy>10</iyy><izz>10</izz></inertia></mass>
-  <components>
-    <gain name="g" sampling="50 Hz"><input>rates/q</input><gain>1</gain></gain>
-  </components>
-</aircraft>
-)x");
-    try {
-        load_vehicle(path);
-        FAIL("the load should have failed");
-    } catch (const LoadError& e) {
-        const std::string what = e.what();
-        CHECK_THAT(what, Catch::Contains("bad.xml:5: error: "));
-        CHECK_THAT(what, Catch::Contains("<components>/<gain name=\"g\">: "));
-        CHECK_THAT(what, Catch::Contains("attribute 'sampling' is '50 Hz'; expected one of 'stage', 'step'"));
-    }
+    const std::string xml =
+        aircraft(R"(    <gain name="g" sampling="50 Hz"><input>rates/q</input><gain>1</gain></gain>)");
+    test::require_load_error(
+        xml, {"inline.xml:" + std::to_string(test::line_of(xml, "<gain name")) + ": error: ",
+              "<components>/<gain name=\"g\">: ", "attribute 'sampling' is '50 Hz'; expected one of 'stage', 'step'"});
 }

@@ -5,13 +5,10 @@
 #pragma once
 
 #include "components/registry.h"
-#include "sim/vehicle.h"
+#include "model/vehicle.h"
+#include "test_kit.h"
 
-#include <atomic>
-#include <chrono>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <memory>
 #include <numbers>
 #include <sstream>
@@ -20,32 +17,10 @@
 namespace trim_test {
 
 using namespace kestrel;
-namespace fs = std::filesystem;
 
 constexpr double deg = std::numbers::pi / 180.0;
 constexpr double ft = 0.3048;
 constexpr double kt = 1852.0 / 3600.0;
-
-struct TempDir {
-    fs::path path;
-    TempDir()
-    {
-        static std::atomic<int> counter{0};
-        const auto stamp = std::chrono::steady_clock::now().time_since_epoch().count();
-        path = fs::temp_directory_path() / ("kestrel-trim-" + std::to_string(stamp) + "-" + std::to_string(counter++));
-        fs::create_directories(path);
-    }
-    ~TempDir()
-    {
-        std::error_code ec;
-        fs::remove_all(path, ec);
-    }
-    fs::path write(const std::string& name, const std::string& text) const
-    {
-        std::ofstream(path / name, std::ios::binary) << text;
-        return path / name;
-    }
-};
 
 // "-10 -9 … 20" and the values of f there, one line, for a <table> of alpha in degrees.
 template <class F>
@@ -68,31 +43,31 @@ enum class Thrust { stand_in, spool, piston };
 
 inline std::string piston_xml()
 {
-    return R"(<piston_engine name="engine" throttle="controls/throttle" mixture="controls/mixture">
+    return R"(<shaft name="crankshaft"><initial_rpm unit="rpm">2400</initial_rpm></shaft>
+    <piston_engine name="engine" shaft="crankshaft" throttle="controls/throttle" mixture="controls/mixture">
       <max_power unit="W">134200</max_power>
       <max_rpm unit="rpm">2700</max_rpm>
       <sfc unit="g/W*h">0.2534</sfc>
       <inertia unit="kg*m2">2.0</inertia>
-      <initial_rpm unit="rpm">2400</initial_rpm>
       <fuel_air_ratio><breakpoints of="mixture">0 1</breakpoints><values>0.04 0.08</values></fuel_air_ratio>
       <power_factor>
         <breakpoints of="fuel_air_ratio">0.05 0.06 0.07 0.08 0.09 0.10 0.11 0.12 0.13</breakpoints>
         <values>0 0.87 0.97 1.00 0.98 0.96 0.87 0.50 0</values>
       </power_factor>
-      <propeller rotation="clockwise">
-        <diameter unit="m">1.93</diameter>
-        <position unit="m">2.06 0 0</position>
-        <inertia unit="kg*m2">0.8</inertia>
-        <thrust_coefficient factor="0.9">
-          <breakpoints of="advance_ratio">0 0.2 0.4 0.6 0.8 1.0 1.2 1.6 2.0 3.0 5.0</breakpoints>
-          <values>0.104 0.103 0.093 0.069 0.039 0.007 -0.024 -0.084 -0.139 -0.284 -0.673</values>
-        </thrust_coefficient>
-        <power_coefficient>
-          <breakpoints of="advance_ratio">0 0.2 0.4 0.6 0.8 1.0 1.2 1.6 2.0 3.0 5.0</breakpoints>
-          <values>0.066 0.064 0.060 0.054 0.037 0.011 -0.020 -0.064 -0.106 -0.232 -0.575</values>
-        </power_coefficient>
-      </propeller>
     </piston_engine>
+    <propeller name="propeller" shaft="crankshaft" rotation="clockwise">
+      <diameter unit="m">1.93</diameter>
+      <position unit="m">2.06 0 0</position>
+      <inertia unit="kg*m2">0.8</inertia>
+      <thrust_coefficient factor="0.9">
+        <breakpoints of="advance_ratio">0 0.2 0.4 0.6 0.8 1.0 1.2 1.6 2.0 3.0 5.0</breakpoints>
+        <values>0.104 0.103 0.093 0.069 0.039 0.007 -0.024 -0.084 -0.139 -0.284 -0.673</values>
+      </thrust_coefficient>
+      <power_coefficient>
+        <breakpoints of="advance_ratio">0 0.2 0.4 0.6 0.8 1.0 1.2 1.6 2.0 3.0 5.0</breakpoints>
+        <values>0.066 0.064 0.060 0.054 0.037 0.011 -0.020 -0.064 -0.106 -0.232 -0.575</values>
+      </power_coefficient>
+    </propeller>
     <fuel_tank name="wing" flow="propulsion/engine/fuel-flow">
       <compartment name="left">
         <location unit="m">-0.2 -0.2 -0.7</location>
@@ -129,22 +104,18 @@ inline std::string airplane_xml(Thrust thrust_kind = Thrust::stand_in, const std
       <reference_area unit="m2">16.2</reference_area>
       <x><derivative of="controls/throttle">0.06</derivative></x>
     </aerodynamics>)");
-    return R"(<?xml version="1.0"?>
-<aircraft name="trim test airplane">
-  <mass>
+    return test::aircraft_xml({.name = "trim test airplane",
+                               .mass = R"(
     <total unit="kg">1100</total>
     <inertia unit="kg*m2"><ixx>1300</ixx><iyy>1800</iyy><izz>2700</izz><ixz>-60</ixz></inertia>
-  </mass>
-  <inputs>
-    <signal name="controls/elevator" description="+1 trailing edge down"/>
+  )",
+                               .inputs = R"(    <signal name="controls/elevator" description="+1 trailing edge down"/>
     <signal name="controls/aileron" description="+1 rolls right"/>
     <signal name="controls/rudder" description="+1 yaws left"/>
     <signal name="controls/throttle" initial="0.5"/>
     <signal name="controls/mixture" initial="1"/>
-    <signal name="controls/brake" description="both main wheels"/>
-  </inputs>
-  <components>
-    <aerodynamics name="airframe" axes="wind">
+    <signal name="controls/brake" description="both main wheels"/>)",
+                               .components = R"(    <aerodynamics name="airframe" axes="wind">
       <reference_area unit="m2">16.2</reference_area>
       <span unit="m">11</span>
       <chord unit="m">1.5</chord>
@@ -167,16 +138,13 @@ inline std::string airplane_xml(Thrust thrust_kind = Thrust::stand_in, const std
         <damping rate="r">-0.1</damping>
       </yaw>
     </aerodynamics>
-    )" + thrust + extra + R"(
-  </components>
-</aircraft>
-)";
+    )" + thrust + extra});
 }
 
 // A spool engine: dω/dt = (throttle·ω_max − ω)/τ, thrust k·ω² along body x, fuel drains at a constant rate.
 class TestSpool final : public Component {
 public:
-    TestSpool(const XmlNode& node, BuildContext& ctx) : Component("test_spool", "spool", ForceGroup::other)
+    TestSpool(const XmlNode& node, BuildContext& ctx) : Component("test_spool", "spool", Loads::other)
     {
         throttle_ = ctx.read_signal(node, "controls/throttle");
         ctx.add_states({{"propulsion/spool/shaft-speed", dim::angular_velocity}, {"propulsion/spool/fuel", dim::mass}});
@@ -186,10 +154,10 @@ public:
         x[0] = 100.0;
         x[1] = 50.0;
     }
-    void evaluate(const FlightView& flight, const ComponentIo& io, ForceMoment& out) const override
+    void evaluate(const FlightView&, const ComponentIo& io, ForceMoment& out) const override
     {
         const double omega = io.x[0];
-        io.xdot[0] = (flight.signals[throttle_] * omega_max - omega) / tau;
+        io.xdot[0] = (io.signals[throttle_] * omega_max - omega) / tau;
         io.xdot[1] = -0.01;
         out.for_bas = Vec3(k * omega * omega, 0.0, 0.0);
     }
@@ -203,7 +171,7 @@ private:
 // body x and y is a state that follows the contact point's velocity and pulls back with a spring.
 class TestLegs final : public Component {
 public:
-    TestLegs(const XmlNode&, BuildContext& ctx) : Component("test_legs", "legs", ForceGroup::other)
+    TestLegs(const XmlNode&, BuildContext& ctx) : Component("test_legs", "legs", Loads::other)
     {
         ctx.require_local_frame();
         ctx.add_states({{"gear/nose/deflection-x", dim::length}, {"gear/nose/deflection-y", dim::length},
@@ -251,13 +219,17 @@ inline void register_test_components(Registry& registry)
         "trim test spring legs");
 }
 
-inline std::shared_ptr<const Vehicle> load_airplane(const TempDir& dir, Thrust thrust = Thrust::stand_in,
-                                                    const std::string& extra = "")
+// The built-in components and the two above.
+inline Registry trim_registry()
 {
-    Registry registry;
-    register_builtin_components(registry);
+    Registry registry = test::builtin_registry();
     register_test_components(registry);
-    return load_vehicle(dir.write("airplane.xml", airplane_xml(thrust, extra)), registry);
+    return registry;
+}
+
+inline std::shared_ptr<const Vehicle> load_airplane(Thrust thrust = Thrust::stand_in, const std::string& extra = "")
+{
+    return test::load_text(airplane_xml(thrust, extra), trim_registry());
 }
 
 } // namespace trim_test

@@ -15,10 +15,9 @@ namespace {
 // Reads `trim_xml` (on line 3 of a script) for the test airplane, as the script loader would.
 TrimTarget read(const std::string& trim_xml)
 {
-    TempDir dir;
-    const auto v = load_airplane(dir);
-    const auto path = dir.write("script.xml", "<?xml version=\"1.0\"?>\n<script name=\"trim\">\n" + trim_xml + "\n</script>\n");
-    XmlDocument doc(path);
+    const auto v = load_airplane();
+    XmlDocument doc = XmlDocument::from_text(
+        "<?xml version=\"1.0\"?>\n<script name=\"trim\">\n" + trim_xml + "\n</script>\n", "script.xml");
     const XmlNode root = doc.root("script");
     const TrimTarget t = read_trim(root.required_child("trim"), *v);
     doc.check_all_used();

@@ -3,7 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "sim/simulation.h"
-#include "sim/trim.h"
+#include "trim/trim.h"
 #include "trim_fixture.h"
 
 #include <algorithm>
@@ -77,8 +77,7 @@ Excursion fly(Simulation& sim, double seconds)
 
 TEST_CASE("a level trim leaves all six accelerations below 1e-6", "[trim]")
 {
-    TempDir dir;
-    const auto v = load_airplane(dir);
+    const auto v = load_airplane();
     Simulation sim(v, Environment{}, 0.01);
     const TrimResult r = trim(sim, base_ic(), level_target(*v, 100.0 * kt));
     INFO(r.message);
@@ -104,8 +103,7 @@ TEST_CASE("a level trim leaves all six accelerations below 1e-6", "[trim]")
 
 TEST_CASE("a trimmed aircraft with no input holds height within 5 ft and heading within 1 deg for 60 s", "[trim]")
 {
-    TempDir dir;
-    const auto v = load_airplane(dir);
+    const auto v = load_airplane();
     Simulation sim(v, Environment{}, 0.01);
     const TrimResult r = trim(sim, base_ic(), level_target(*v, 100.0 * kt));
     REQUIRE(r.ok);
@@ -118,8 +116,7 @@ TEST_CASE("a trimmed aircraft with no input holds height within 5 ft and heading
 
 TEST_CASE("with only elevator and throttle the trim balances the longitudinal axes, wings level", "[trim]")
 {
-    TempDir dir;
-    const auto v = load_airplane(dir);
+    const auto v = load_airplane();
     Simulation sim(v, Environment{}, 0.01);
     const TrimResult r = trim(sim, base_ic(), level_target(*v, 120.0 * kt, false));
     INFO(r.message);
@@ -139,8 +136,7 @@ TEST_CASE("with only elevator and throttle the trim balances the longitudinal ax
 
 TEST_CASE("a level trim in a crosswind holds height and heading for 60 s", "[trim]")
 {
-    TempDir dir;
-    const auto v = load_airplane(dir);
+    const auto v = load_airplane();
     Environment env;
     env.wind = Wind::steady(Wind::from_direction(20.0 * kt, 0.0)); // from the north, across an eastbound track
     Simulation sim(v, env, 0.01);
@@ -159,8 +155,7 @@ TEST_CASE("a level trim in a crosswind holds height and heading for 60 s", "[tri
 
 TEST_CASE("a climb trim at full throttle flies the commanded airspeed with a positive climb rate", "[trim]")
 {
-    TempDir dir;
-    const auto v = load_airplane(dir);
+    const auto v = load_airplane();
     Simulation sim(v, Environment{}, 0.01);
     TrimTarget t = level_target(*v, 80.0 * kt);
     t.mode = TrimTarget::Mode::climb;
@@ -185,8 +180,7 @@ TEST_CASE("a climb trim at full throttle flies the commanded airspeed with a pos
 
 TEST_CASE("a coordinated turn trim holds its bank angle at zero sideslip", "[trim]")
 {
-    TempDir dir;
-    const auto v = load_airplane(dir);
+    const auto v = load_airplane();
     Simulation sim(v, Environment{}, 0.01);
     TrimTarget t = level_target(*v, 100.0 * kt);
     t.mode = TrimTarget::Mode::turn;
@@ -212,8 +206,7 @@ TEST_CASE("a coordinated turn trim holds its bank angle at zero sideslip", "[tri
 
 TEST_CASE("an airspeed the throttle cannot hold fails and names the throttle at its limit", "[trim]")
 {
-    TempDir dir;
-    const auto v = load_airplane(dir);
+    const auto v = load_airplane();
     Simulation sim(v, Environment{}, 0.01);
     const TrimResult r = trim(sim, base_ic(), level_target(*v, 55.0 * kt));
     INFO(r.message);
@@ -227,8 +220,7 @@ TEST_CASE("an airspeed the throttle cannot hold fails and names the throttle at 
 
 TEST_CASE("an engine's shaft speed is trimmed to a steady state and a draining fuel mass is left out", "[trim]")
 {
-    TempDir dir;
-    const auto v = load_airplane(dir, Thrust::spool);
+    const auto v = load_airplane(Thrust::spool);
     Simulation sim(v, Environment{}, 0.01);
     const TrimResult r = trim(sim, base_ic(), level_target(*v, 100.0 * kt));
     INFO(r.message);
@@ -250,8 +242,7 @@ TEST_CASE("an engine's shaft speed is trimmed to a steady state and a draining f
 
 TEST_CASE("the piston engine's shaft speed settles in a level trim while the tank's fuel is left to drain", "[trim]")
 {
-    TempDir dir;
-    const auto v = load_airplane(dir, Thrust::piston);
+    const auto v = load_airplane(Thrust::piston);
     Simulation sim(v, Environment{}, 0.01);
     const TrimResult r = trim(sim, base_ic(), level_target(*v, 100.0 * kt));
     INFO(r.message);
@@ -269,7 +260,7 @@ TEST_CASE("the piston engine's shaft speed settles in a level trim while the tan
         CHECK(trimmed == !is_mass);
         if (!is_mass)
             CHECK(std::abs(xdot[rigid::count + i]) < 1e-6);
-        if (states[i].name == "propulsion/engine/shaft-speed") {
+        if (states[i].name == "propulsion/crankshaft/speed") {
             shaft = true;
             const double rpm = sim.state()[rigid::count + i] * 30.0 / std::numbers::pi;
             CHECK(rpm > 1500.0);
@@ -285,8 +276,7 @@ TEST_CASE("the piston engine's shaft speed settles in a level trim while the tan
 
 TEST_CASE("a calibrated airspeed trims to the true airspeed of the same impact pressure", "[trim]")
 {
-    TempDir dir;
-    const auto v = load_airplane(dir);
+    const auto v = load_airplane();
     Simulation sim(v, Environment{}, 0.01);
     TrimTarget t = level_target(*v, 100.0 * kt);
     t.airspeed_kind = TrimTarget::Airspeed::calibrated;
@@ -300,8 +290,7 @@ TEST_CASE("a calibrated airspeed trims to the true airspeed of the same impact p
 
 TEST_CASE("on the ground the legs carry the weight: height, pitch and roll trimmed with the controls held", "[trim]")
 {
-    TempDir dir;
-    const auto v = load_airplane(dir, Thrust::stand_in, "<test_legs/>");
+    const auto v = load_airplane(Thrust::stand_in, "<test_legs/>");
     Environment env;
     env.ground.elevation = 500.0;
     Simulation sim(v, env, 0.005);
@@ -333,8 +322,7 @@ TEST_CASE("on the ground the legs carry the weight: height, pitch and roll trimm
 
 TEST_CASE("on the library's wheels the aircraft rests level, and on a slope only with the brakes on", "[trim]")
 {
-    TempDir dir;
-    const auto v = load_airplane(dir, Thrust::stand_in, wheels_xml());
+    const auto v = load_airplane(Thrust::stand_in, wheels_xml());
     const SignalId brake = id(*v, "controls/brake");
     for (const double slope : {0.0, 0.05}) {
         for (const double braked : {0.0, 1.0}) {

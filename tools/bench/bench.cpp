@@ -1,7 +1,7 @@
 // kestrel_bench: steps per second with and without CSV output, load time, the cost of one CSV value,
 // and batch throughput on one and two threads (Google Benchmark).
 #include "bench_cases.h"
-#include "script/csv_writer.h"
+#include "io/csv_writer.h"
 
 #include <benchmark/benchmark.h>
 

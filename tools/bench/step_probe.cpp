@@ -3,7 +3,7 @@
 // and N = 2000; the difference of the instruction counts over 2000 is the cost of one RK4 step or
 // one value (instruction counts are steady on a noisy machine, where timings are not).
 #include "bench_cases.h"
-#include "script/csv_writer.h"
+#include "io/csv_writer.h"
 
 #include <cstdio>
 #include <cstdlib>

@@ -1,5 +1,6 @@
 // The kestrel subcommands. Each takes the arguments after its name and returns the exit code:
-// 0 success, 1 a load error or a broken tolerance, 2 a usage error, 3 a run that failed.
+// 0 success, 1 a load error or a broken tolerance, 2 a usage error, 3 a run that failed, 4 a run
+// ended by an aircraft limit (schemas/README.md, "Exit codes").
 #pragma once
 
 #include <string>

@@ -4,7 +4,7 @@
 
 #include "script/scenario.h"
 #include "sim/simulation.h"
-#include "sim/trim.h"
+#include "trim/trim.h"
 #include "xml/error.h"
 
 #include <cmath>

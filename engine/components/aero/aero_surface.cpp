@@ -36,7 +36,7 @@ CoefficientSet read_coefficient_set(const XmlNode& node, BuildContext& ctx, Coef
 void CoefficientSet::hold_constant_terms(BuildContext& ctx, const CoefficientTables& tables)
 {
     program = CoefficientProgram(c, tables, step_constant_in(ctx));
-    ctx.add_held(program.held_count());
+    ctx.add_cache(program.cache_count());
 }
 
 void GroundEffect::read(const XmlNode& parent, BuildContext& ctx, std::uint32_t& next_hint)

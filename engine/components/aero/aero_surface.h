@@ -42,14 +42,14 @@ struct CoefficientSet {
     bool damps(int rate_axis) const;
     // The terms of all six, compiled (set by read_coefficient_set), none held until hold_constant_terms.
     CoefficientProgram program;
-    // Compiles them again with the terms of step-constant signals held, and reserves the held values in
-    // ctx: they are the component's first, so it reserves no other.
+    // Compiles them again with the terms of step-constant signals held, and reserves their step cache
+    // in ctx: it is the component's first, so it reserves no other.
     void hold_constant_terms(BuildContext& ctx, const CoefficientTables& tables);
     // Adds each present coefficient to out[i] (CoefficientProgram::add_to).
-    void add_to(const CoefficientInputs& in, const CoefficientTables& tables, TableHint* hints, double* held,
-                bool reuse, double out[6]) const
+    void add_to(const CoefficientInputs& in, const CoefficientTables& tables, TableHint* hints, const double* cache,
+                double out[6]) const
     {
-        program.add_to(in, tables, hints, held, reuse, out);
+        program.add_to(in, tables, hints, cache, out);
     }
 };
 
@@ -60,7 +60,7 @@ CoefficientSet read_coefficient_set(const XmlNode& node, BuildContext& ctx, Coef
 
 // The air-relative flow at a point r of the body: V_O + Ω × r (eq. 2.50), with the angles of the
 // errata for eq. 2.48-2.49, the local dynamic pressure and Mach number. An angle that is neither read by
-// the coefficients nor wanted as an output (FlightView::wanted) may be skipped: it is then left 0.
+// the coefficients nor wanted as an output (ComponentIo::outputs_wanted) may be skipped: it is then left 0.
 struct LocalFlow {
     Vec3 vel_bas = Vec3::Zero();
     AirAngles angles;
@@ -83,12 +83,16 @@ inline LocalFlow local_flow(const FlightView& flight, const Vec3& r_bas, bool ne
 }
 
 // The local velocity, airspeed, dynamic pressure and Mach number of local_flow, without the angles and
-// their sines and cosines: all a surface that makes drag alone needs (see drag_loads).
+// their sines and cosines: all a surface that makes drag alone needs (see drag_loads). The airspeed is
+// found as air_angles finds it, so that a surface gives the same loads whether or not its angles are
+// wanted as outputs.
 inline LocalFlow local_speed(const FlightView& flight, const Vec3& r_bas)
 {
     LocalFlow f;
     f.vel_bas = flight.vel_air_bas + flight.omg_rel_bas.cross(r_bas);
-    f.angles.airspeed = f.vel_bas.norm();
+    const double u = f.vel_bas.x(), v = f.vel_bas.y(), w = f.vel_bas.z();
+    const double uw = std::sqrt(u * u + w * w);
+    f.angles.airspeed = std::sqrt(uw * uw + v * v);
     f.qbar = 0.5 * flight.air.density * f.angles.airspeed * f.angles.airspeed;
     f.mach = f.angles.airspeed / flight.air.speed_of_sound;
     return f;
@@ -171,10 +175,10 @@ inline ForceMoment drag_loads(const LocalFlow& flow, const Vec3& r_ac_bas, doubl
 }
 
 // The inputs of a surface's coefficients at its local flow (rates left for the caller).
-inline CoefficientInputs coefficient_inputs(const LocalFlow& flow, const FlightView& flight)
+inline CoefficientInputs coefficient_inputs(const LocalFlow& flow, const double* signals)
 {
     CoefficientInputs in;
-    in.signals = flight.signals;
+    in.signals = signals;
     in.alpha = flow.alpha;
     in.beta = flow.beta;
     in.mach = flow.mach;

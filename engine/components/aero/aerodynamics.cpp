@@ -11,7 +11,7 @@ namespace {
 class Aerodynamics final : public Component {
 public:
     Aerodynamics(const XmlNode& node, BuildContext& ctx)
-        : Component("aerodynamics", node.attribute("name").value_or("aerodynamics"), ForceGroup::aerodynamic)
+        : Component("aerodynamics", node.attribute("name").value_or("aerodynamics"), Loads::aerodynamic)
     {
         wind_axes_ = node.choice_attribute("axes", {"wind", "body"}, "wind") == "wind";
         area_ = node.child_quantity("reference_area", dim::area);
@@ -78,7 +78,7 @@ public:
         const AirAngles angles = drag_only ? AirAngles{flight.airspeed} : air_angles(flight.vel_air_bas);
         const double qbar = flight.dynamic_pressure;
         CoefficientInputs in;
-        in.signals = flight.signals;
+        in.signals = io.signals;
         in.mach = flight.mach;
         if (need_alpha_)
             in.alpha = angle_of_attack(angles);

@@ -9,5 +9,6 @@
 namespace kestrel {
 
 void register_aerodynamics(Registry& registry);
+void register_drag_chute(Registry& registry); // drag_chute.cpp
 
 } // namespace kestrel

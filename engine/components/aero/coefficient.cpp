@@ -16,7 +16,7 @@ Dimension inverse(const Dimension& d)
     return r;
 }
 
-CoefficientVariable read_variable(const XmlNode& where, const std::string& of, const BuildContext& ctx,
+CoefficientVariable read_variable(const XmlNode& where, const std::string& of, BuildContext& ctx,
                                   Dimension& dim)
 {
     CoefficientVariable v;
@@ -32,14 +32,14 @@ CoefficientVariable read_variable(const XmlNode& where, const std::string& of, c
     } else {
         v.kind = CoefficientVariable::Kind::signal;
         v.signal = ctx.read_signal(where, of);
-        dim = ctx.signals().info(v.signal).dim;
+        dim = ctx.info(v.signal).dim;
     }
     return v;
 }
 
 // The optional multiply="X" of a <table> or <derivative>: sets the term's factor and returns the
 // dimension of X (dimensionless when absent).
-Dimension read_multiplier(const XmlNode& term, const BuildContext& ctx, CoefficientTerm& t)
+Dimension read_multiplier(const XmlNode& term, BuildContext& ctx, CoefficientTerm& t)
 {
     const auto of = term.attribute("multiply");
     if (!of)

@@ -1,5 +1,7 @@
 #include "components/aero/coefficient_program.h"
 
+#include <limits>
+
 namespace kestrel {
 namespace {
 
@@ -41,6 +43,21 @@ CoefficientProgram::CoefficientProgram(const Coefficient (&coefficients)[6], con
     varying_ = Terms(varying, tables);
     held_ = Terms(held, tables);
     has_held_ = !held_.empty();
+}
+
+void CoefficientProgram::fill_cache(const double* signals, const CoefficientTables& tables, TableHint* hints,
+                                    double* cache) const
+{
+    if (!has_held_)
+        return;
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    CoefficientInputs in;
+    in.alpha = in.beta = in.mach = nan;
+    in.rate_hat[0] = in.rate_hat[1] = in.rate_hat[2] = nan;
+    in.signals = signals;
+    for (int i = 0; i < 6; ++i)
+        cache[i] = 0.0;
+    held_.add_to(in, tables, hints, cache);
 }
 
 bool CoefficientProgram::Terms::empty() const

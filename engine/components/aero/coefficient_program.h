@@ -6,9 +6,9 @@
 // terms gives, but for the order of the additions.
 //
 // Terms that are functions of step-constant signals alone (control deflections set by inputs or by
-// sampled control laws: BuildContext::step_constant) are held: summed at a step's first evaluation and
-// reused in RK4 stages 2-4, where they cannot have changed. Both evaluations add the same held sums,
-// so the stages see the values to the bit.
+// sampled control laws: BuildContext::step_constant) are held: summed once a step into the component's
+// step cache (Component::fill_cache) and added from there at every stage, where they cannot have
+// changed. The sums are those of the same terms added afresh, to the bit.
 #pragma once
 
 #include "components/aero/coefficient.h"
@@ -30,30 +30,29 @@ public:
     CoefficientProgram(const Coefficient (&coefficients)[6], const CoefficientTables& tables,
                        const StepConstant& step_constant = {});
 
-    // The held values the program needs (ComponentIo::held): six sums, or none when no term is held.
-    std::uint32_t held_count() const { return has_held_ ? 6 : 0; }
+    // The step cache the program needs: six sums, or none when no term is held.
+    std::uint32_t cache_count() const { return has_held_ ? 6 : 0; }
 
-    // Adds each coefficient to out[i]. `held` (held_count() values) is written unless `reuse`, when it
-    // holds what the step's first evaluation wrote (FlightView::inner_stage).
-    void add_to(const CoefficientInputs& in, const CoefficientTables& tables, TableHint* hints, double* held,
-                bool reuse, double out[6]) const
+    // Sums the held terms into cache[0..5] from the signals alone: the flow angles, Mach number and
+    // rates are NaN here, so a held term that read one would show at once.
+    void fill_cache(const double* signals, const CoefficientTables& tables, TableHint* hints, double* cache) const;
+
+    // Adds each coefficient to out[i]: the held sums from `cache` (as fill_cache left it), the rest afresh.
+    void add_to(const CoefficientInputs& in, const CoefficientTables& tables, TableHint* hints, const double* cache,
+                double out[6]) const
     {
-        if (has_held_) {
-            if (!reuse) {
-                for (int i = 0; i < 6; ++i)
-                    held[i] = 0.0;
-                held_.add_to(in, tables, hints, held);
-            }
+        if (has_held_)
             for (int i = 0; i < 6; ++i)
-                out[i] += held[i];
-        }
+                out[i] += cache[i];
         varying_.add_to(in, tables, hints, out);
     }
     // The same with the held sums found afresh (a program evaluated on its own).
     void add_to(const CoefficientInputs& in, const CoefficientTables& tables, TableHint* hints, double out[6]) const
     {
-        double held[6];
-        add_to(in, tables, hints, held, false, out);
+        double cache[6] = {};
+        if (has_held_)
+            held_.add_to(in, tables, hints, cache);
+        add_to(in, tables, hints, cache, out);
     }
 
 private:

@@ -12,7 +12,7 @@ namespace {
 class Fuselage final : public Component {
 public:
     Fuselage(const XmlNode& node, BuildContext& ctx)
-        : Component("fuselage", node.attribute("name").value_or("fuselage"), ForceGroup::aerodynamic)
+        : Component("fuselage", node.attribute("name").value_or("fuselage"), Loads::aerodynamic)
     {
         area_ = node.child_quantity("area", dim::area);
         if (!(area_ > 0.0))
@@ -44,18 +44,23 @@ public:
         out_airspeed_ = ctx.add_output(node, prefix + "airspeed", dim::velocity, "airspeed at the reference point");
     }
 
+    void fill_cache(const double* signals, TableHint* hints, double* cache) const override
+    {
+        coefficients_.program.fill_cache(signals, tables_, hints, cache);
+    }
+
     void evaluate(const FlightView& flight, const ComponentIo& io, ForceMoment& out) const override
     {
-        const bool need_alpha = uses_alpha_ || flight.want(out_alpha_), need_beta = uses_beta_ || flight.want(out_beta_);
+        const bool need_alpha = uses_alpha_ || io.outputs_wanted, need_beta = uses_beta_ || io.outputs_wanted;
         const LocalFlow flow = drag_only_ && !need_alpha && !need_beta ? local_speed(flight, r_ac_)
                                                                          : local_flow(flight, r_ac_, need_alpha, need_beta);
-        CoefficientInputs in = coefficient_inputs(flow, flight);
+        CoefficientInputs in = coefficient_inputs(flow, io.signals);
         const double rate_scale = length_ / (2.0 * std::max(flow.angles.airspeed, min_airspeed_));
         for (int i = 0; i < 3; ++i)
             in.rate_hat[i] = flight.omg_rel_bas[i] * rate_scale;
 
         double coef[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        coefficients_.add_to(in, tables_, io.hints, io.held, flight.inner_stage, coef);
+        coefficients_.add_to(in, tables_, io.hints, io.cache, coef);
         double ge_lift = 1.0, ge_drag = 1.0;
         ground_.factors(flight.height_agl, io.hints, ge_lift, ge_drag);
         coef[c_lift] *= ge_lift;

@@ -15,7 +15,7 @@ namespace {
 class Stabilizer final : public Component {
 public:
     Stabilizer(const XmlNode& node, BuildContext& ctx)
-        : Component("stabilizer", node.attribute("name").value_or("stabilizer"), ForceGroup::aerodynamic)
+        : Component("stabilizer", node.attribute("name").value_or("stabilizer"), Loads::aerodynamic)
     {
         horizontal_ = node.choice_attribute("type", {"horizontal", "vertical"}, nullptr) == "horizontal";
         area_ = node.child_quantity("area", dim::area);
@@ -69,12 +69,17 @@ public:
         out_drag_ = ctx.add_output(node, prefix + "drag-coefficient", dim::none, "drag coefficient");
     }
 
+    void fill_cache(const double* signals, TableHint* hints, double* cache) const override
+    {
+        coefficients_.program.fill_cache(signals, tables_, hints, cache);
+    }
+
     void evaluate(const FlightView& flight, const ComponentIo& io, ForceMoment& out) const override
     {
         // The horizontal tail's tables see its α through the downwash, the fin's through its β.
-        const LocalFlow flow = local_flow(flight, r_ac_, horizontal_ || uses_alpha_ || flight.want(out_alpha_),
-                                          uses_beta_ || flight.want(out_beta_));
-        CoefficientInputs in = coefficient_inputs(flow, flight);
+        const LocalFlow flow = local_flow(flight, r_ac_, horizontal_ || uses_alpha_ || io.outputs_wanted,
+                                          uses_beta_ || io.outputs_wanted);
+        CoefficientInputs in = coefficient_inputs(flow, io.signals);
         double downwash = 0.0;
         if (horizontal_) {
             // Eq. 2.61 (erratum): ε grows with the wing's angle of attack, taken at the body reference point.
@@ -87,7 +92,7 @@ public:
         }
 
         double coef[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-        coefficients_.add_to(in, tables_, io.hints, io.held, flight.inner_stage, coef);
+        coefficients_.add_to(in, tables_, io.hints, io.cache, coef);
         double ge_lift = 1.0, ge_drag = 1.0;
         ground_.factors(flight.height_agl, io.hints, ge_lift, ge_drag);
         coef[c_lift] *= ge_lift;

@@ -28,7 +28,7 @@ CoefficientProgram half_program(const CoefficientSet& shared, const CoefficientS
 class TailOff final : public Component {
 public:
     TailOff(const XmlNode& node, BuildContext& ctx)
-        : Component("tail_off", node.attribute("name").value_or("tail_off"), ForceGroup::aerodynamic)
+        : Component("tail_off", node.attribute("name").value_or("tail_off"), Loads::aerodynamic)
     {
         area_ = node.child_quantity("area", dim::area);
         if (!(area_ > 0.0))
@@ -71,8 +71,8 @@ public:
         for (int s = 0; s < 2; ++s)
             program_[s] = half_program(shared, extra[s], s == 0 ? 0 : shared_hints, tables_, ctx);
         // The aileron's terms, held through a step: the left half's sums first, then the right's.
-        right_held_ = program_[0].held_count();
-        ctx.add_held(right_held_ + program_[1].held_count());
+        right_cache_ = program_[0].cache_count();
+        ctx.add_cache(right_cache_ + program_[1].cache_count());
         require_damping_lengths(node, shared, span_, mac_, "span", "mac");
         for (const auto* set : {&shared, &extra[0], &extra[1]}) {
             uses_alpha_ = uses_alpha_ || set->uses(CoefficientVariable::Kind::alpha);
@@ -100,6 +100,12 @@ public:
         out_ground_drag_ = ctx.add_output(node, prefix + "ground-effect-drag", dim::none, "drag factor of ground effect");
     }
 
+    void fill_cache(const double* signals, TableHint* hints, double* cache) const override
+    {
+        program_[0].fill_cache(signals, tables_, hints, cache);
+        program_[1].fill_cache(signals, tables_, hints, cache + right_cache_);
+    }
+
     void evaluate(const FlightView& flight, const ComponentIo& io, ForceMoment& out) const override
     {
         double ge_lift = 1.0, ge_drag = 1.0;
@@ -107,16 +113,16 @@ public:
 
         out = ForceMoment{};
         for (int s = 0; s < 2; ++s) {
-            const LocalFlow flow = local_flow(flight, r_ac_[s], uses_alpha_ || flight.want(out_[s].alpha),
-                                              uses_beta_ || flight.want(out_[s].beta));
-            CoefficientInputs in = coefficient_inputs(flow, flight);
+            const LocalFlow flow = local_flow(flight, r_ac_[s], uses_alpha_ || io.outputs_wanted,
+                                              uses_beta_ || io.outputs_wanted);
+            CoefficientInputs in = coefficient_inputs(flow, io.signals);
             const double two_v = 2.0 * std::max(flow.angles.airspeed, min_airspeed_);
             in.rate_hat[0] = flight.omg_rel_bas.x() * span_ / two_v;
             in.rate_hat[1] = flight.omg_rel_bas.y() * mac_ / two_v;
             in.rate_hat[2] = flight.omg_rel_bas.z() * span_ / two_v;
 
             double coef[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
-            program_[s].add_to(in, tables_, io.hints, io.held + (s == 0 ? 0 : right_held_), flight.inner_stage, coef);
+            program_[s].add_to(in, tables_, io.hints, io.cache + (s == 0 ? 0 : right_cache_), coef);
             coef[c_lift] *= ge_lift;
             coef[c_drag] *= ge_drag * compressibility_.drag_factor(flow.mach);
 
@@ -149,7 +155,7 @@ private:
     Vec3 r_ac_[2] = {Vec3::Zero(), Vec3::Zero()}; // left, right
     CoefficientTables tables_;
     CoefficientProgram program_[2]; // per half: half_program
-    std::uint32_t right_held_ = 0;  // where the right half's held sums start in ComponentIo::held
+    std::uint32_t right_cache_ = 0; // where the right half's held sums start in its step cache
     GroundEffect ground_;
     Compressibility compressibility_;
     LoadSignals loads_;

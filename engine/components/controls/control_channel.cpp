@@ -13,11 +13,11 @@ public:
     {
         const std::string input_name = node.required_attribute("input");
         input_ = ctx.read_signal(node, input_name);
-        const Dimension input_dim = ctx.signals().info(input_).dim;
+        const Dimension input_dim = ctx.info(input_).dim;
 
         const std::string output_name = node.required_attribute("output");
-        if (const auto taken = ctx.signals().find(output_name)) {
-            const bool is_input = ctx.signals().info(*taken).access == SignalAccess::input;
+        if (const SignalInfo* taken = ctx.existing(output_name)) {
+            const bool is_input = taken->access == SignalAccess::input;
             node.fail("output '" + output_name + "' clashes with an existing signal (" +
                       (is_input ? "an input from <inputs>" : "a core signal or another component's output") +
                       "); give the channel an output name of its own");
@@ -49,7 +49,6 @@ public:
     {
         signals[output_] = map_(signals[input_], hints[0]);
     }
-    bool pure() const override { return true; }
 
 private:
     Table1D map_;

@@ -64,7 +64,7 @@ public:
         Dimension d;
         for (const auto& in : r.inputs(2)) {
             ids_.push_back(r.signal(in));
-            d = d * r.ctx().signals().info(ids_.back()).dim;
+            d = d * r.ctx().info(ids_.back()).dim;
         }
         if (!(d == r.dim()))
             r.node().fail("the product of the inputs is " + describe(d) + " [" + si_unit_name(d) +

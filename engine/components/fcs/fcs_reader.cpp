@@ -91,7 +91,7 @@ SignalId FcsReader::signal(const XmlNode& where, const std::string& name) const
     if (name == output_name_)
         where.fail("<" + kind_ + " name=\"" + name_ + "\"> reads its own output '" + name +
                    "': an algebraic loop; put a <unit_delay> (or a filter with state) in the loop");
-    if (!ctx_.signals().find(name)) {
+    if (!ctx_.existing(name)) {
         if (auto below = declared_below(node_, name))
             where.fail("signal '" + name + "' is the output of " + *below +
                        ", which is declared below this component; components run in the order they are declared,"
@@ -103,10 +103,10 @@ SignalId FcsReader::signal(const XmlNode& where, const std::string& name) const
 void FcsReader::require_dimension(const XmlNode& where, SignalId id, const Dimension& expected, const char* why,
                                   bool is_output) const
 {
-    const Dimension& d = ctx_.signals().info(id).dim;
+    const Dimension& d = ctx_.info(id).dim;
     if (d == expected)
         return;
-    std::string text = "signal '" + ctx_.signals().info(id).name + "' has the dimension " + describe(d) + " [" +
+    std::string text = "signal '" + ctx_.info(id).name + "' has the dimension " + describe(d) + " [" +
                        si_unit_name(d) + "] but " + why + " " + describe(expected) + " [" + si_unit_name(expected) + "]";
     if (is_output)
         text += "; set unit=\"…\" on the <" + kind_ + "> to a unit of " + describe(d) +

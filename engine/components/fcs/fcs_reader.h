@@ -93,7 +93,6 @@ protected:
     explicit FcsComponent(const FcsReader& r) : SignalMap(r.kind(), r.name()), out_(r.output()), sampled_(r.sampled())
     {
     }
-    bool pure() const override { return true; }
     bool sampled() const final { return sampled_; }
     SignalId out_;
 

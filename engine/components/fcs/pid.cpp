@@ -36,7 +36,7 @@ public:
             node.fail("a <pid> needs a nonzero <kp>, <ki> or <kd>");
         if (auto m = node.child("measurement")) {
             measurement_ = r.signal(*m);
-            r.require_dimension(*m, *measurement_, r.ctx().signals().info(in_).dim, "the error <input> is");
+            r.require_dimension(*m, *measurement_, r.ctx().info(in_).dim, "the error <input> is");
         }
         if (kd_ != 0.0)
             tf_ = r.time_constant("derivative_filter");

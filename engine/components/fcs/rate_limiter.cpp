@@ -30,14 +30,13 @@ public:
         const bool falling = rate_of("falling", falling_);
         if (!rising && !falling)
             r.node().fail("a <rate_limiter> needs <rising>, <falling> or both");
-        time_ = *r.ctx().signals().find("time");
+        time_ = r.ctx().read_signal(r.node(), "time"); // the stage's time: never constant over a step
         start_ = r.start(Start::input);
         r.ctx().add_discrete_states(
             {r.state_name("last-output"), r.state_name("last-time"), r.state_name("settled")});
     }
 
     void initial_discrete(double* z) const override { z[0] = z[1] = z[2] = 0.0; }
-    bool pure() const override { return false; } // it reads the time of the stage
 
     void evaluate_signals(double* signals, const double* z, TableHint* /*hints*/) const override
     {

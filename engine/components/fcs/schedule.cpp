@@ -15,7 +15,7 @@ public:
         const char* values_unit = r.unit();
         if (r.node().child("input")) {
             in_ = r.input(false);
-            values = r.dim() / r.ctx().signals().info(*in_).dim;
+            values = r.dim() / r.ctx().info(*in_).dim;
             values_unit = nullptr; // a gain's values are SI: output per input
         }
         auto loaded = read_table(
@@ -23,7 +23,7 @@ public:
             [&](const XmlNode& axis, const std::string& of) {
                 const SignalId id = r.signal(axis, of);
                 axes_[count_++] = id;
-                return r.ctx().signals().info(id).dim;
+                return r.ctx().info(id).dim;
             },
             values, values_unit);
         table_ = std::move(loaded.table);

@@ -22,7 +22,7 @@ public:
         for (int i = 0; i < 6; ++i)
             if (t == names[i])
                 test_ = tests[i];
-        const Dimension& d = r.ctx().signals().info(cond_).dim;
+        const Dimension& d = r.ctx().info(cond_).dim;
         value_ = c.attribute_quantity("value", d, d == dim::angle ? "rad" : nullptr);
         then_ = r.operand(r.node().required_child("then"));
         else_ = r.operand(r.node().required_child("else"));

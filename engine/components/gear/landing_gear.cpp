@@ -26,7 +26,7 @@ double non_negative_factor(const XmlNode& node, const char* name)
 class Wheel final : public Component {
 public:
     Wheel(const XmlNode& node, BuildContext& ctx)
-        : Component("wheel", node.attribute("name").value_or("wheel"), ForceGroup::other)
+        : Component("wheel", node.attribute("name").value_or("wheel"), Loads::other)
     {
         const XmlNode attachment = node.required_child("attachment");
         const XmlNode unloaded = node.required_child("unloaded");
@@ -73,7 +73,7 @@ public:
 
         if (auto brake = node.attribute("brake")) {
             brake_ = ctx.read_signal(node, *brake);
-            if (!(ctx.signals().info(*brake_).dim == dim::none))
+            if (!(ctx.info(*brake_).dim == dim::none))
                 node.fail("brake signal '" + *brake + "' must be dimensionless (0 released … 1 full braking)");
         }
         const auto steering = node.child("steering");
@@ -88,7 +88,7 @@ public:
             max_steer_ = steering->attribute_quantity("max", dim::angle);
             if (!(max_steer_ > 0.0) || !(max_steer_ < 0.5 * std::numbers::pi))
                 steering->fail("attribute 'max' must be between 0 and 90 deg");
-            const Dimension d = ctx.signals().info(*steer_).dim;
+            const Dimension d = ctx.info(*steer_).dim;
             if (d == dim::angle)
                 steer_is_angle_ = true;
             else if (!(d == dim::none))
@@ -119,7 +119,7 @@ public:
     void evaluate(const FlightView& flight, const ComponentIo& io, ForceMoment& out) const override
     {
         const Vec3& up_bas = flight.ground_up_bas;
-        const double steer = steer_angle(flight.signals);
+        const double steer = steer_angle(io.signals);
         // Higher above the ground than the strut reaches from O, the tyre cannot touch it.
         const bool clear = flight.ground_distance > reach_;
         const StrutContact contact =
@@ -150,7 +150,7 @@ public:
         in.mu_kinetic = friction_factor_ * surface.mu_kinetic;
         in.mu_rolling = rolling_factor_ * surface.mu_rolling;
         in.kinetic_speed = kinetic_speed_;
-        in.brake = brake_ ? std::clamp(flight.signals[*brake_], 0.0, 1.0) : 0.0;
+        in.brake = brake_ ? std::clamp(io.signals[*brake_], 0.0, 1.0) : 0.0;
         in.caster = caster_;
         in.stiffness = friction_stiffness_;
         in.damping = friction_damping_;

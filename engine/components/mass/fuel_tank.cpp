@@ -43,7 +43,7 @@ std::vector<std::string> split_words(const std::string& text)
 class FuelTank final : public Component {
 public:
     FuelTank(const XmlNode& node, BuildContext& ctx)
-        : Component("fuel_tank", node.attribute("name").value_or("fuel_tank"), ForceGroup::none)
+        : Component("fuel_tank", node.attribute("name").value_or("fuel_tank"), Loads::none)
     {
         const auto parts = node.children("compartment");
         if (parts.empty()) {
@@ -63,7 +63,7 @@ public:
         for (const auto& flow_name : split_words(node.attribute("flow").value_or(""))) {
             Draw d;
             d.flow = ctx.read_signal(node, flow_name);
-            const SignalInfo& info = ctx.signals().info(d.flow);
+            const SignalInfo& info = ctx.info(d.flow);
             if (info.dim != dim::mass_flow)
                 node.fail("flow '" + flow_name + "' is a signal of " + describe(info.dim) +
                           "; expected a mass flow such as kg/s");
@@ -72,9 +72,9 @@ public:
                     node.fail("flow '" + flow_name + "' is listed twice");
             // Two tanks drawing one flow would each burn all of it: the fuel would be counted twice.
             const std::string supplied = "fuel/supplied/" + flow_name;
-            if (const auto taken = ctx.signals().find(supplied))
+            if (const SignalInfo* taken = ctx.existing(supplied))
                 node.fail("flow '" + flow_name + "' is already drawn by another tank (" +
-                          ctx.signals().info(*taken).description +
+                          taken->description +
                           "); tanks that feed one flow together go in one <fuel_tank> as <compartment>s");
             d.out_supplied = ctx.add_output(node, supplied, dim::mass_flow,
                                             "the part of " + flow_name + " that <fuel_tank name=\"" + name() +

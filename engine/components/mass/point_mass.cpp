@@ -26,7 +26,7 @@ public:
         } else {
             from_signal_ = true;
             signal_ = ctx.read_signal(node, *signal);
-            const SignalInfo& info = ctx.signals().info(signal_);
+            const SignalInfo& info = ctx.info(signal_);
             if (info.dim != dim::mass)
                 node.fail("mass=\"" + *signal + "\" is a signal of " + describe(info.dim) + "; expected a mass");
             // The mass is read at the start of each step; only an input holds its value between steps.
@@ -47,7 +47,6 @@ public:
 
     bool has_mass() const override { return true; }
     bool mass_from_inputs() const override { return true; }
-    bool pure() const override { return true; }
     void add_mass(const double*, const double* signals, MassSum& sum) const override
     {
         sum.add_point(mass(signals), location_bas_);

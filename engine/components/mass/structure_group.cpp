@@ -65,7 +65,7 @@ Mat3 read_shape(const XmlNode& node, double m)
 class StructureGroup final : public Component {
 public:
     StructureGroup(const XmlNode& node, BuildContext&)
-        : Component("structure_group", node.attribute("name").value_or("structure_group"), ForceGroup::none)
+        : Component("structure_group", node.attribute("name").value_or("structure_group"), Loads::none)
     {
         const auto m = node.required_child("mass");
         const double mass = m.quantity(dim::mass);

@@ -53,7 +53,7 @@ EngineLevers engine_levers(const PistonEngineModel& m, double throttle, double m
     EngineLevers levers;
     levers.throttle = std::clamp(throttle, 0.0, 1.0);
     if (m.throttle_map)
-        levers.map_ratio = (*m.throttle_map)(levers.throttle, hints[6]);
+        levers.map_ratio = (*m.throttle_map)(levers.throttle, hints[2]);
     levers.sea_level_far = m.fuel_air_ratio(std::clamp(mixture, 0.0, 1.0), hints[0]);
     return levers;
 }

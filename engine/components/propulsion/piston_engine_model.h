@@ -44,7 +44,7 @@ struct PistonEngineModel {
     Table1D power_factor{{0.0}, {0.0}};   // FAR → F_p
     // Optional <throttle_map>: manifold pressure over ambient as a function of the throttle lever, in
     // place of eq. 2.214's throttle term (which puts nearly all authority between 0.8 and 1). The
-    // printed full-throttle drop with rpm is kept. Reads hint 6.
+    // printed full-throttle drop with rpm is kept. Reads hint 2.
     std::optional<Table1D> throttle_map;
 
     // Sets k_s from the friction coefficient as the header comment says.
@@ -82,7 +82,7 @@ double manifold_pressure(double throttle, double rpm, double pressure, double id
 // The same with a throttle map: clamp(p·ratio(throttle) − (b − a)·RPM, idle·p, p), a and b of eq. 2.214.
 double mapped_manifold_pressure(double ratio, double rpm, double pressure, double idle_map_ratio);
 
-// The levers' settings: throttle and mixture clamped to 0 .. 1 and looked up (hints 0 and 6).
+// The levers' settings: throttle and mixture clamped to 0 .. 1 and looked up (hints 0 and 2).
 EngineLevers engine_levers(const PistonEngineModel& m, double throttle, double mixture, TableHint* hints);
 
 // Eq. 2.214-2.218 at those settings; hint 1, for the power factor. Fuel flow = SFC · max(P_N, 0) while
@@ -90,7 +90,7 @@ EngineLevers engine_levers(const PistonEngineModel& m, double throttle, double m
 EnginePoint evaluate_engine(const PistonEngineModel& m, const EngineLevers& levers, const EngineInputs& in,
                             TableHint* hints);
 
-// Reads the engine's own children of <piston_engine> (not the propeller, signals or inertias).
+// Reads the engine's own children of <piston_engine> (not its shaft, signals or inertia).
 PistonEngineModel read_engine_model(const XmlNode& node);
 
 } // namespace kestrel

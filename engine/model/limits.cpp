@@ -1,4 +1,4 @@
-#include "sim/limits.h"
+#include "model/limits.h"
 
 #include "xml/document.h"
 

@@ -1,4 +1,4 @@
-#include "sim/signal_catalog.h"
+#include "signals/signal_catalog.h"
 
 #include <algorithm>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "script/csv_writer.h"
+#include "io/csv_writer.h"
 
 #include <cerrno>
 #include <cstring>

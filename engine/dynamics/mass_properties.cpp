@@ -1,4 +1,4 @@
-#include "components/mass/mass_properties.h"
+#include "dynamics/mass_properties.h"
 
 #include <Eigen/Eigenvalues>
 

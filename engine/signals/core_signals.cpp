@@ -1,4 +1,4 @@
-#include "sim/core_signals.h"
+#include "signals/core_signals.h"
 
 namespace kestrel {
 
@@ -97,6 +97,26 @@ CoreSignals declare_core_signals(SignalCatalog& c)
                         s.limit_over_g, s.limit_any})
         c.mutable_info(id).component_readable = false;
     return s;
+}
+
+std::uint32_t derived_group(const CoreSignals& cs, SignalId id)
+{
+    const auto in = [id](const SignalId (&ids)[3]) { return id == ids[0] || id == ids[1] || id == ids[2]; };
+    if (id == cs.lat || id == cs.lon || in(cs.ecef))
+        return derived::position;
+    if (in(cs.eci) || in(cs.vel_eci))
+        return derived::inertial;
+    if (in(cs.vel_ned) || id == cs.climb_rate || id == cs.ground_speed)
+        return derived::ned;
+    if (id == cs.roll || id == cs.pitch || id == cs.yaw)
+        return derived::attitude;
+    if (id == cs.calibrated_airspeed || id == cs.equivalent_airspeed)
+        return derived::air_data;
+    if (id == cs.alpha || id == cs.beta)
+        return derived::air_angles;
+    if (in(cs.wind_ned))
+        return derived::wind;
+    return 0;
 }
 
 } // namespace kestrel

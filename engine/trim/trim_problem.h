@@ -3,8 +3,8 @@
 // from the result's reporting.
 #pragma once
 
-#include "sim/bounded_lm.h"
-#include "sim/trim.h"
+#include "math/bounded_lm.h"
+#include "trim/trim.h"
 
 #include "math/rotation.h"
 

@@ -1,7 +1,7 @@
-#include "sim/trim.h"
+#include "trim/trim.h"
 
 #include "sim/simulation.h"
-#include "sim/trim_problem.h"
+#include "trim/trim_problem.h"
 
 #include <cmath>
 #include <numbers>

@@ -1,6 +1,6 @@
-#include "sim/vehicle.h"
+#include "model/vehicle.h"
 
-#include "sim/derived_signals.h"
+#include "signals/core_signals.h"
 
 namespace kestrel {
 namespace {
@@ -29,16 +29,18 @@ void read_inputs(const XmlNode& node, SignalCatalog& signals)
 
 // Which components run in RK4 stages 2-4 and what they read there. A component reads only signals
 // declared above it, so one pass from the last component up settles every one: it runs there if it is
-// not step-constant and has a force, a state or an output read by one that runs there.
+// not step-constant and has loads, a state of its own, a shaft link or an output read by one that runs
+// there.
 void mark_stage_reads(Vehicle& vehicle, const std::vector<SignalId>& reads,
                       const std::vector<std::pair<std::size_t, std::size_t>>& component_reads)
 {
     vehicle.read_in_stages.assign(vehicle.signals.size(), 0);
     const CoreSignals& cs = vehicle.core;
     for (std::size_t i = vehicle.components.size(); i-- > 0;) {
-        Component& c = *vehicle.components[i];
-        c.in_stages = !c.step_constant && (c.group() != ForceGroup::none || c.state_count > 0 ||
-                                           any_output(c, vehicle.read_in_stages));
+        ComponentLayout& c = vehicle.layout[i];
+        c.in_stages = !c.step_constant &&
+                      (vehicle.components[i]->loads() != Loads::none || c.state_count > c.shaft_count ||
+                       c.link_count > 0 || any_output(c, vehicle.read_in_stages));
         if (!c.in_stages)
             continue;
         for (auto r = component_reads[i].first; r < component_reads[i].second; ++r) {
@@ -65,9 +67,10 @@ std::size_t component_state_index(const Vehicle& vehicle, const XmlNode& where, 
                (known.empty() ? std::string("; it has no component states") : "; its states: " + known));
 }
 
-std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, const Registry& registry)
+// The aircraft in `doc`, whose file is `path` (Vehicle::file, and the name when it has none).
+static std::shared_ptr<const Vehicle> load_document(XmlDocument& doc, const std::filesystem::path& path,
+                                                    const Registry& registry)
 {
-    XmlDocument doc(path);
     XmlNode root = doc.root("aircraft");
     auto vehicle = std::make_shared<Vehicle>();
     vehicle->file = path;
@@ -83,6 +86,7 @@ std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, c
     const auto components = root.child("components");
     BuildContext ctx(vehicle->signals);
     std::vector<std::pair<std::size_t, std::size_t>> component_reads; // each one's range of ctx.reads()
+    std::vector<XmlNode> shaft_nodes; // where each shaft was declared
     // Constant over a step: the inputs (all declared by now), and the outputs of pure components that
     // are sampled or read only such signals (marked as each is built below).
     for (SignalId id = 0; id < vehicle->signals.size(); ++id)
@@ -103,38 +107,58 @@ std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, c
                 if (other->name() == name)
                     node.fail("a component named '" + name + "' already exists; give each a unique name");
             const auto reads_before = ctx.reads().size();
-            const auto signals_before = vehicle->signals.size();
-            const auto states_before = ctx.state_count();
-            const auto hints_before = ctx.hint_count();
-            const auto discrete_before = ctx.discrete_count();
-            const auto held_before = ctx.held_count();
+            const auto shafts_before = ctx.shafts().size();
+            ComponentLayout at;
+            at.output_offset = static_cast<SignalId>(vehicle->signals.size());
+            at.state_offset = ctx.state_count();
+            at.hint_offset = ctx.hint_count();
+            at.discrete_offset = ctx.discrete_count();
+            at.cache_offset = ctx.cache_count();
+            at.link_offset = ctx.link_count();
+            const auto shafts_at = ctx.shaft_count();
             auto component = (*factory)(node, ctx);
-            component->state_offset = states_before;
-            component->state_count = ctx.state_count() - states_before;
-            component->hint_offset = hints_before;
-            component->hint_count = ctx.hint_count() - hints_before;
-            component->discrete_offset = discrete_before;
-            component->discrete_count = ctx.discrete_count() - discrete_before;
-            component->held_offset = held_before;
-            component->held_count = ctx.held_count() - held_before;
-            component->output_offset = static_cast<SignalId>(signals_before);
-            component->output_count = static_cast<SignalId>(vehicle->signals.size() - signals_before);
-            bool constant = component->pure() && component->state_count == 0;
+            at.state_count = ctx.state_count() - at.state_offset;
+            at.hint_count = ctx.hint_count() - at.hint_offset;
+            at.discrete_count = ctx.discrete_count() - at.discrete_offset;
+            at.cache_count = ctx.cache_count() - at.cache_offset;
+            at.link_count = ctx.link_count() - at.link_offset;
+            at.shaft_count = ctx.shaft_count() - shafts_at;
+            at.output_count = static_cast<SignalId>(vehicle->signals.size() - at.output_offset);
+            // Derived from the declarations: a signal map is given no view of the flight and no state,
+            // so what it reads is all it depends on.
+            const bool signal_map = component->needs() == Needs::signals;
+            if (signal_map && (at.state_count > 0 || at.link_count > 0 || component->loads() != Loads::none))
+                node.fail("internal: <" + kind + "> needs signals alone but declared states, shafts or loads");
+            bool constant = signal_map;
             for (auto r = reads_before; r < ctx.reads().size() && !component->sampled(); ++r)
                 constant = constant && ctx.step_constant(ctx.reads()[r]);
+            at.step_constant = constant;
             component_reads.emplace_back(reads_before, ctx.reads().size());
-            component->step_constant = constant;
-            for (SignalId id = signals_before; id < vehicle->signals.size(); ++id)
+            for (SignalId id = at.output_offset; id < vehicle->signals.size(); ++id)
                 ctx.mark_step_constant(id, constant);
             vehicle->components.push_back(std::move(component));
+            vehicle->layout.push_back(at);
+            for (auto k = shafts_before; k < ctx.shafts().size(); ++k)
+                shaft_nodes.push_back(node);
         }
+    }
+    for (std::size_t k = 0; k < ctx.shafts().size(); ++k) {
+        const auto& shaft = ctx.shafts()[k];
+        if (shaft.links.empty())
+            shaft_nodes[k].fail("shaft '" + shaft.name + "' turns nothing: attach an engine, propeller or rotor to it "
+                                "with shaft=\"" + shaft.name + "\" below it");
+        if (!(shaft.inertia > 0.0))
+            shaft_nodes[k].fail("shaft '" + shaft.name + "' has no inertia: give an <inertia> to it or to a "
+                                "component on it");
     }
     if (auto limits = root.child("limits"))
         vehicle->limits = read_limits(*limits);
     vehicle->component_state_info = ctx.states();
     vehicle->component_states = ctx.state_count();
     vehicle->component_hints = ctx.hint_count();
-    vehicle->component_held = ctx.held_count();
+    vehicle->component_cache = ctx.cache_count();
+    vehicle->component_links = ctx.link_count();
+    vehicle->shafts = ctx.shafts();
     vehicle->needs_local_frame = ctx.local_frame_required() || !vehicle->limits.points.empty();
     for (SignalId id : ctx.derived_reads())
         vehicle->derived_stage_groups |= derived_group(vehicle->core, id);
@@ -145,13 +169,26 @@ std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, c
     mark_stage_reads(*vehicle, ctx.reads(), component_reads);
     vehicle->every_signal.assign(vehicle->signals.size(), 1);
     vehicle->discrete_names = ctx.discrete_names();
-    for (const auto& c : vehicle->components) {
-        if (c->discrete_count > 0)
-            vehicle->discrete_components.push_back(c.get());
-        vehicle->variable_mass = vehicle->variable_mass || c->has_mass();
+    for (std::size_t i = 0; i < vehicle->components.size(); ++i) {
+        if (vehicle->layout[i].discrete_count > 0)
+            vehicle->discrete_components.push_back(i);
+        vehicle->variable_mass = vehicle->variable_mass || vehicle->components[i]->has_mass();
     }
     doc.check_all_used();
     return vehicle;
+}
+
+std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, const Registry& registry)
+{
+    XmlDocument doc(path);
+    return load_document(doc, path, registry);
+}
+
+std::shared_ptr<const Vehicle> load_vehicle_text(const std::string& xml, const std::string& display_name,
+                                                 const Registry& registry)
+{
+    XmlDocument doc = XmlDocument::from_text(xml, display_name);
+    return load_document(doc, display_name, registry);
 }
 
 std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path)

@@ -2,7 +2,9 @@
 // gravity, air data and force totals. Their SI units are given by dimension; see `kestrel signals`.
 #pragma once
 
-#include "sim/signal_catalog.h"
+#include "signals/signal_catalog.h"
+
+#include <cstdint>
 
 namespace kestrel {
 
@@ -37,5 +39,20 @@ struct CoreSignals {
 };
 
 CoreSignals declare_core_signals(SignalCatalog& catalog);
+
+// Signals computed together, as bits of a mask.
+namespace derived {
+inline constexpr std::uint32_t position = 1;    // latitude, longitude, ECEF
+inline constexpr std::uint32_t inertial = 2;    // ECI position and velocity
+inline constexpr std::uint32_t ned = 4;         // NED velocity, climb rate, ground speed
+inline constexpr std::uint32_t attitude = 8;    // Euler angles
+inline constexpr std::uint32_t air_data = 16;   // calibrated and equivalent airspeed
+inline constexpr std::uint32_t air_angles = 32; // angle of attack, sideslip
+inline constexpr std::uint32_t wind = 64;       // wind in NED
+inline constexpr std::uint32_t all = 127;
+} // namespace derived
+
+// The group a derived signal belongs to (0 for any other signal).
+std::uint32_t derived_group(const CoreSignals& cs, SignalId id);
 
 } // namespace kestrel

@@ -1,4 +1,4 @@
-#include "sim/trim_problem.h"
+#include "trim/trim_problem.h"
 
 #include "earth/geodetic.h"
 #include "sim/simulation.h"

@@ -12,7 +12,7 @@
 #pragma once
 
 #include "sim/initial_conditions.h"
-#include "sim/signal_catalog.h"
+#include "signals/signal_catalog.h"
 #include "xml/units.h"
 
 #include <numbers>

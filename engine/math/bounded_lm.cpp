@@ -1,4 +1,4 @@
-#include "sim/bounded_lm.h"
+#include "math/bounded_lm.h"
 
 #include <Eigen/Cholesky>
 
