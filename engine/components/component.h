@@ -3,7 +3,8 @@
 //  1. Component     one XML element's model (a wing, a wheel, an engine, a control law), immutable after
 //                   load; evaluate() gives its loads, its state derivatives and its outputs.
 //  2. BuildContext  what its factory declares at load (components/registry.h): the signals it reads (the
-//                   only way to a SignalId) and writes, its states, shafts, table hints and step cache.
+//                   only way to a SignalId) and writes, its states, shafts, table hints, step cache, and
+//                   limits the run is checked against (the largest stable step).
 //  3. Needs         what an evaluation depends on: the flight (a FlightView is given), or signals alone
 //                   (a SignalMap: no view, no continuous state). The loader derives the schedule from
 //                   this and the reads: what is constant over a step, what runs in RK4 stages 2-4.

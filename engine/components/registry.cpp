@@ -40,6 +40,14 @@ void BuildContext::add_discrete_states(const std::vector<std::string>& names)
     discrete_names_.insert(discrete_names_.end(), names.begin(), names.end());
 }
 
+void BuildContext::limit_step(double max_step, std::string why)
+{
+    if (max_step < max_step_) {
+        max_step_ = max_step;
+        max_step_reason_ = std::move(why);
+    }
+}
+
 void BuildContext::add_shaft(const XmlNode& where, const std::string& name, const ShaftSpec& spec)
 {
     for (const Shaft& s : shafts_)

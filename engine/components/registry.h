@@ -3,10 +3,12 @@
 #pragma once
 
 #include "components/component.h"
+#include "dynamics/mass_properties.h"
 #include "signals/signal_catalog.h"
 #include "xml/document.h"
 
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -34,7 +36,8 @@ struct ShaftAttachment {
 // each array slice lies, what is constant over a step, what runs in RK4 stages 2-4) from these.
 class BuildContext {
 public:
-    explicit BuildContext(SignalCatalog& signals) : signals_(signals) {}
+    // `airframe`: the aircraft's <mass>, read before its components (for limits such as limit_step).
+    BuildContext(SignalCatalog& signals, const MassProperties& airframe) : signals_(signals), airframe_(airframe) {}
 
     // A signal the component writes each evaluation; errors are reported at `where`.
     SignalId add_output(const XmlNode& where, const std::string& name, const Dimension& dim, std::string description);
@@ -79,6 +82,13 @@ public:
     // Asks for FlightView::ned2bas to be filled at every evaluation (landing gear needs the ground's normal).
     void require_local_frame() { local_frame_ = true; }
 
+    // A limit the run is checked against: the largest step [s] at which the component's equations stay
+    // stable under RK4 (a stiff contact sets one), and why. The vehicle keeps the smallest; a script
+    // whose step exceeds it is warned at its <run>.
+    void limit_step(double max_step, std::string why);
+    // The rigid body's <mass> alone (no point masses or fuel: the lightest the aircraft can be).
+    const MassProperties& airframe() const { return airframe_; }
+
     // The loader's record of the declarations.
     struct Shaft {
         std::string name;
@@ -101,6 +111,8 @@ public:
     const std::vector<SignalId>& reads() const { return reads_; } // every read, in order
     const std::vector<SignalId>& derived_reads() const { return derived_reads_; }
     bool local_frame_required() const { return local_frame_; }
+    double max_step() const { return max_step_; }
+    const std::string& max_step_reason() const { return max_step_reason_; }
     void mark_step_constant(SignalId id, bool constant)
     {
         if (id >= step_constant_.size())
@@ -110,6 +122,9 @@ public:
 
 private:
     SignalCatalog& signals_;
+    const MassProperties& airframe_;
+    double max_step_ = std::numeric_limits<double>::infinity();
+    std::string max_step_reason_;
     std::vector<StateInfo> states_;
     std::vector<std::string> discrete_names_;
     std::vector<Shaft> shafts_;

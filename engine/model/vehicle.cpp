@@ -84,7 +84,7 @@ static std::shared_ptr<const Vehicle> load_document(XmlDocument& doc, const std:
         read_inputs(*inputs, vehicle->signals);
 
     const auto components = root.child("components");
-    BuildContext ctx(vehicle->signals);
+    BuildContext ctx(vehicle->signals, vehicle->mass);
     std::vector<std::pair<std::size_t, std::size_t>> component_reads; // each one's range of ctx.reads()
     std::vector<XmlNode> shaft_nodes; // where each shaft was declared
     // Constant over a step: the inputs (all declared by now), and the outputs of pure components that
@@ -159,6 +159,8 @@ static std::shared_ptr<const Vehicle> load_document(XmlDocument& doc, const std:
     vehicle->component_cache = ctx.cache_count();
     vehicle->component_links = ctx.link_count();
     vehicle->shafts = ctx.shafts();
+    vehicle->max_step = ctx.max_step();
+    vehicle->max_step_reason = ctx.max_step_reason();
     vehicle->needs_local_frame = ctx.local_frame_required() || !vehicle->limits.points.empty();
     for (SignalId id : ctx.derived_reads())
         vehicle->derived_stage_groups |= derived_group(vehicle->core, id);

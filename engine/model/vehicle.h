@@ -8,6 +8,7 @@
 #include "signals/signal_catalog.h"
 
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -42,6 +43,9 @@ public:
     std::vector<std::unique_ptr<Component>> components;
     std::vector<ComponentLayout> layout; // one per component, in the same order
     std::vector<BuildContext::Shaft> shafts;
+    // The largest stable step its components state (BuildContext::limit_step), and why; infinite if none.
+    double max_step = std::numeric_limits<double>::infinity();
+    std::string max_step_reason;
     Limits limits; // <limits>: structure points, never-exceed speed, load factors
     std::vector<BuildContext::StateInfo> component_state_info; // in state-vector order after the rigid body
     std::uint32_t component_states = 0;

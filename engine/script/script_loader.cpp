@@ -237,6 +237,11 @@ Scenario load_scenario(const std::filesystem::path& path, const Registry& regist
     if (!(end > s.start_time))
         run.fail("end (" + run.required_attribute("end") + ") must come after the start");
     s.step_count = whole_steps(run, "the run from start to end", end - s.start_time, s.step);
+    if (s.step > s.vehicle->max_step)
+        s.notes.push_back(run.file() + ":" + std::to_string(run.line()) + ": warning: " + run.path() + ": the step, " +
+                          number(s.step) + " s, is above the largest stable step of this aircraft, " +
+                          number(s.vehicle->max_step) + " s (" + s.vehicle->max_step_reason +
+                          "): the flight may oscillate or diverge");
 
     s.variables = read_variables(root, *s.vehicle);
     for (const auto& e : root.children("event")) {

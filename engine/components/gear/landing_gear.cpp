@@ -97,6 +97,7 @@ public:
         }
 
         reach_ = std::max(attachment_bas_.norm(), unloaded_bas_.norm());
+        limit_step(ctx);
 
         const std::string prefix = "gear/" + name() + "/";
         ctx.add_states({{prefix + "deflection-rolling", dim::length}, {prefix + "deflection-lateral", dim::length}});
@@ -177,6 +178,21 @@ public:
     }
 
 private:
+    // RK4 stays stable while |λ|·dt ≲ 2.8 for the fastest mode the strut and the tyre's bristle give on
+    // the mass the contact point moves (schemas/wheel.md, "Step size"). That mass is at least
+    // m_eff = 1/(1/m + d²/I_min), d the tyre's distance from the centre of mass; |λ| ≤ c/m_eff + √(k/m_eff)
+    // bounds either root of m_eff·s² + c·s + k. The <mass> alone is the lightest the aircraft can be.
+    void limit_step(BuildContext& ctx) const
+    {
+        const MassProperties& airframe = ctx.airframe();
+        const double d2 = (unloaded_bas_ - airframe.cm_bas).squaredNorm();
+        const double i_min = airframe.inertia_cm.diagonal().minCoeff();
+        const double m_eff = 1.0 / (1.0 / airframe.mass + d2 / i_min);
+        const auto rate = [m_eff](double k, double c) { return c / m_eff + std::sqrt(k / m_eff); };
+        const double lambda = std::max(rate(stiffness_, damping_), rate(friction_stiffness_, friction_damping_));
+        ctx.limit_step(2.8 / lambda, "wheel '" + name() + "': its strut and tyre on the aircraft's mass");
+    }
+
     double steer_angle(const double* signals) const
     {
         if (!steer_)
