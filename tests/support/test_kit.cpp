@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 #include <vector>
 
@@ -25,6 +26,12 @@ TempDir::~TempDir()
 {
     std::error_code ec;
     std::filesystem::remove_all(path, ec);
+}
+
+std::string read_file(const std::filesystem::path& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 std::filesystem::path TempDir::write(const std::string& name, const std::string& text) const

@@ -30,6 +30,9 @@ public:
     std::filesystem::path path;
 };
 
+// A file's bytes, all of them (empty when it cannot be read).
+std::string read_file(const std::filesystem::path& path);
+
 // The file name load errors of a text give (LoadError::file).
 inline const std::string inline_name = "inline.xml";
 

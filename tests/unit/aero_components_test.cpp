@@ -17,7 +17,7 @@ constexpr double c172_area = 16.17, c172_mac = 1.49, c172_span = 11.0, speed = 5
 // The C172 data with the stabilizers removed: the tail-off alone.
 std::string c172_tail_off_text()
 {
-    std::string text = read_text(c172_aero_file());
+    std::string text = test::read_file(c172_aero_file());
     const auto a = text.find("<stabilizer name=\"horizontal-tail\"");
     const auto b = text.find("</components>", a);
     REQUIRE(b != std::string::npos);

@@ -24,13 +24,6 @@ inline constexpr double deg = std::numbers::pi / 180.0;
 
 inline std::filesystem::path c172_aero_file() { return std::filesystem::path(KESTREL_SOURCE_DIR) / "tests/aero/c172_aero.xml"; }
 
-inline std::string read_text(const std::filesystem::path& p)
-{
-    std::ifstream in(p, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 // The probe body's <mass>: 1000 kg, centre of mass at O, diagonal inertia (for test::aircraft_xml).
 inline const std::string probe_mass = "<total unit=\"kg\">1000</total><inertia unit=\"kg*m2\"><ixx>1000</ixx>"

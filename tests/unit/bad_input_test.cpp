@@ -108,11 +108,6 @@ const BadInput k_cases[] = {
 };
 // clang-format on
 
-std::string read_all(const fs::path& p)
-{
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 // Runs `kestrel run SCRIPT --out WORK/out`, with stdout and stderr in WORK; returns the exit code or -1.
 int run_cli(const fs::path& script, const fs::path& work)
@@ -148,7 +143,7 @@ TEST_CASE("every bad input file gives one located error and no output", "[bad-in
         const fs::path work = temp.path / "baseline";
         fs::create_directories(work);
         const int code = run_cli(root / "baseline" / "script.xml", work);
-        INFO("stderr: " << read_all(work / "stderr.txt"));
+        INFO("stderr: " << kestrel::test::read_file(work / "stderr.txt"));
         REQUIRE(code == 0);
         CHECK(fs::is_regular_file(work / "out" / "out.csv"));
     }
@@ -162,10 +157,10 @@ TEST_CASE("every bad input file gives one located error and no output", "[bad-in
             fs::create_directories(work);
 
             const int code = run_cli(dir / c.run, work);
-            const std::string err = read_all(work / "stderr.txt");
+            const std::string err = kestrel::test::read_file(work / "stderr.txt");
             INFO("case " << c.folder << "\nstderr:\n" << err);
             CHECK(code == 1);
-            CHECK(read_all(work / "stdout.txt").empty());
+            CHECK(kestrel::test::read_file(work / "stdout.txt").empty());
 
             // Exactly one line, ending in a newline.
             REQUIRE(!err.empty());

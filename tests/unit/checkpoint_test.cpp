@@ -21,13 +21,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string bytes(const fs::path& p)
-{
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 // Flies `script` straight through and again saved at `t_save` and resumed; returns both outputs.
 std::pair<std::string, std::string> straight_and_resumed(const fs::path& script, double t_save, const std::string& csv)
@@ -44,7 +37,7 @@ std::pair<std::string, std::string> straight_and_resumed(const fs::path& script,
     REQUIRE(saving.ok);
     REQUIRE(saving.checkpoint == save.save_file);
     // Taking a checkpoint changes nothing in the run that takes it.
-    CHECK(bytes(dir.path / "saving" / csv) == bytes(dir.path / "whole" / csv));
+    CHECK(test::read_file(dir.path / "saving" / csv) == test::read_file(dir.path / "whole" / csv));
 
     const Scenario again = load_scenario(checkpoint_script(save.save_file));
     Simulation sim(again.vehicle, again.environment, again.step);
@@ -55,7 +48,7 @@ std::pair<std::string, std::string> straight_and_resumed(const fs::path& script,
     const RunResult resumed = run_scenario(again, sim, dir.path / "resumed", nullptr, resume);
     REQUIRE(resumed.ok);
     CHECK(resumed.steps == whole.steps);
-    return {bytes(dir.path / "whole" / csv), bytes(dir.path / "resumed" / csv)};
+    return {test::read_file(dir.path / "whole" / csv), test::read_file(dir.path / "resumed" / csv)};
 }
 
 const fs::path source = KESTREL_SOURCE_DIR;
@@ -160,7 +153,7 @@ TEST_CASE("a checkpoint of another script, or a damaged one, is refused with fil
     save.save_at = 1.0;
     save.save_file = dir.path / "save.kcp";
     REQUIRE(run_scenario(s, dir.path / "out", nullptr, save).ok);
-    const std::string good = bytes(save.save_file);
+    const std::string good = test::read_file(save.save_file);
 
     const auto refused = [&](const std::string& text, const std::string& expected, const fs::path& script) {
         const auto file = dir.write("bad.kcp", text);
@@ -192,6 +185,6 @@ TEST_CASE("a checkpoint of another script, or a damaged one, is refused with fil
     const std::string cmd = std::string("\"") + KESTREL_CLI + "\" run --resume \"" + file.string() + "\" --out \"" +
                             (dir.path / "cli").string() + "\" 2>\"" + (dir.path / "err.txt").string() + "\"";
     CHECK(WEXITSTATUS(std::system(cmd.c_str())) == 1);
-    CHECK_THAT(bytes(dir.path / "err.txt"), Catch::Contains(file.string() + ":"));
+    CHECK_THAT(test::read_file(dir.path / "err.txt"), Catch::Contains(file.string() + ":"));
     CHECK(!fs::exists(dir.path / "cli"));
 }

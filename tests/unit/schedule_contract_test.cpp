@@ -20,13 +20,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string read_all(const fs::path& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
 
 // Each output file of `script` flown with `schedule`, by file name.
 std::vector<std::pair<std::string, std::string>> fly(const fs::path& script, Schedule schedule, const fs::path& out)
@@ -37,7 +30,7 @@ std::vector<std::pair<std::string, std::string>> fly(const fs::path& script, Sch
     REQUIRE(result.ok);
     std::vector<std::pair<std::string, std::string>> files;
     for (const auto& f : result.outputs)
-        files.emplace_back(f.filename().string(), read_all(f));
+        files.emplace_back(f.filename().string(), test::read_file(f));
     return files;
 }
 

@@ -7,8 +7,6 @@
 #include "script/scenario.h"
 #include "test_kit.h"
 
-#include <fstream>
-#include <sstream>
 #include <string>
 
 using namespace kestrel;
@@ -21,10 +19,7 @@ TEST_CASE("the C172's wheels limit its step, and a script above the limit is war
     CHECK(c172->max_step < 0.2);
     CHECK(c172->max_step_reason.find("wheel '") == 0);
 
-    std::ifstream in(test::source_dir() / "scripts/c172/takeoff.xml");
-    std::stringstream text;
-    text << in.rdbuf();
-    std::string script = text.str();
+    std::string script = test::read_file(test::source_dir() / "scripts/c172/takeoff.xml");
     const std::string relative = "file=\"../../aircraft/c172/c172.xml\"";
     const auto named = script.find(relative);
     REQUIRE(named != std::string::npos);

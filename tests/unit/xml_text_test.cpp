@@ -17,13 +17,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string read_text(const fs::path& path)
-{
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
 
 std::optional<LoadError> error_of(const std::function<void()>& load)
 {
@@ -64,7 +57,7 @@ TEST_CASE("every bad-input aircraft fails from text as from its file, naming the
         if (!fs::is_regular_file(file))
             continue;
         INFO(file.string());
-        check_same(read_text(file));
+        check_same(test::read_file(file));
         ++cases;
     }
     CHECK(cases > 50);
@@ -111,7 +104,7 @@ TEST_CASE("the C172 from text is the C172 from its file: the same signals and th
 {
     const auto file = test::source_dir() / "aircraft/c172/c172.xml";
     const auto a = load_vehicle(file);
-    const auto b = test::load_text(read_text(file));
+    const auto b = test::load_text(test::read_file(file));
     CHECK(b->name == a->name);
     CHECK(b->file == test::inline_name);
     REQUIRE(b->signals.size() == a->signals.size());
