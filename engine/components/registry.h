@@ -22,7 +22,6 @@ struct ShaftSpec {
     std::string prefix;             // of its state and signals, e.g. "propulsion/crankshaft/"
     double inertia = 0.0;           // about its axis [kg·m²]
     Vec3 spin_bas = Vec3::UnitX();  // unit vector along which its angular momentum points for ω > 0
-    double initial_speed = 0.0;     // [rad/s]
 };
 // How a component's axle turns with a shaft (BuildContext::attach_shaft): at gear_ratio·ω, with its
 // own inertia spinning along spin_bas (the shaft's own direction when not given).
@@ -113,6 +112,10 @@ public:
     bool local_frame_required() const { return local_frame_; }
     double max_step() const { return max_step_; }
     const std::string& max_step_reason() const { return max_step_reason_; }
+
+private:
+    // What is constant over a step is the loader's finding (model/vehicle.cpp), never a component's.
+    friend struct VehicleLoader;
     void mark_step_constant(SignalId id, bool constant)
     {
         if (id >= step_constant_.size())
@@ -120,7 +123,6 @@ public:
         step_constant_[id] = constant;
     }
 
-private:
     SignalCatalog& signals_;
     const MassProperties& airframe_;
     double max_step_ = std::numeric_limits<double>::infinity();

@@ -3,6 +3,12 @@
 #include "signals/core_signals.h"
 
 namespace kestrel {
+
+// The loader's access to what BuildContext keeps from components.
+struct VehicleLoader {
+    static void mark_step_constant(BuildContext& ctx, SignalId id, bool constant) { ctx.mark_step_constant(id, constant); }
+};
+
 namespace {
 
 void read_inputs(const XmlNode& node, SignalCatalog& signals)
@@ -91,7 +97,7 @@ static std::shared_ptr<const Vehicle> load_document(XmlDocument& doc, const std:
     // are sampled or read only such signals (marked as each is built below).
     for (SignalId id = 0; id < vehicle->signals.size(); ++id)
         if (vehicle->signals.info(id).access == SignalAccess::input)
-            ctx.mark_step_constant(id, true);
+            VehicleLoader::mark_step_constant(ctx, id, true);
     if (components) {
         for (const auto& node : components->all_children()) {
             const std::string kind(node.name());
@@ -135,7 +141,7 @@ static std::shared_ptr<const Vehicle> load_document(XmlDocument& doc, const std:
             at.step_constant = constant;
             component_reads.emplace_back(reads_before, ctx.reads().size());
             for (SignalId id = at.output_offset; id < vehicle->signals.size(); ++id)
-                ctx.mark_step_constant(id, constant);
+                VehicleLoader::mark_step_constant(ctx, id, constant);
             vehicle->components.push_back(std::move(component));
             vehicle->layout.push_back(at);
             for (auto k = shafts_before; k < ctx.shafts().size(); ++k)
