@@ -18,7 +18,7 @@
 //                   sampled law is evaluated at step ends and held through the next step's stages.
 //
 // Everything that changes lives in the simulation's arrays, so one vehicle may be flown by many
-// simulations on many threads. Where a component's arrays are is the loader's business (model/schedule).
+// simulations on many threads. Where a component's slices lie is the loader's business (Vehicle::layout).
 #pragma once
 
 #include "atmosphere/us1976.h"
@@ -108,7 +108,7 @@ public:
     // (BuildContext::step_constant) and the hints; every evaluation of the step reads it through
     // ComponentIo::cache. What it holds must be what evaluate would compute from those signals at any
     // stage: the suite flies every bundled aircraft with the cache filled at every stage as well
-    // (Simulation::Schedule::unscheduled) and requires the same output to the bit.
+    // (Schedule::unscheduled, model/stage_plan.h) and requires the same output to the bit.
     virtual void fill_cache(const double* signals, TableHint* hints, double* cache) const;
 
     // Components that carry mass (point masses, fuel tanks) add it here. It is read at the start of
