@@ -113,7 +113,6 @@ static std::shared_ptr<const Vehicle> load_document(XmlDocument& doc, const std:
                 if (other->name() == name)
                     node.fail("a component named '" + name + "' already exists; give each a unique name");
             const auto reads_before = ctx.reads().size();
-            const auto shafts_before = ctx.shafts().size();
             ComponentLayout at;
             at.output_offset = static_cast<SignalId>(vehicle->signals.size());
             at.state_offset = ctx.state_count();
@@ -144,8 +143,7 @@ static std::shared_ptr<const Vehicle> load_document(XmlDocument& doc, const std:
                 VehicleLoader::mark_step_constant(ctx, id, constant);
             vehicle->components.push_back(std::move(component));
             vehicle->layout.push_back(at);
-            for (auto k = shafts_before; k < ctx.shafts().size(); ++k)
-                shaft_nodes.push_back(node);
+            shaft_nodes.insert(shaft_nodes.end(), at.shaft_count, node);
         }
     }
     for (std::size_t k = 0; k < ctx.shafts().size(); ++k) {
