@@ -190,6 +190,13 @@ std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, c
     return load_document(doc, path, registry);
 }
 
+std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, const Registry& registry,
+                                            const std::vector<XmlEdit>& edits)
+{
+    XmlDocument doc(path, edits);
+    return load_document(doc, path, registry);
+}
+
 std::shared_ptr<const Vehicle> load_vehicle_text(const std::string& xml, const std::string& display_name,
                                                  const Registry& registry)
 {

@@ -6,6 +6,7 @@
 #include "signals/core_signals.h"
 #include "model/limits.h"
 #include "signals/signal_catalog.h"
+#include "xml/xml_edit.h"
 
 #include <filesystem>
 #include <limits>
@@ -83,6 +84,10 @@ std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, c
 
 // The same with the built-in components.
 std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path);
+
+// The same with value edits applied to the file first (xml/xml_edit.h: a batch's aircraft sweep).
+std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, const Registry& registry,
+                                            const std::vector<XmlEdit>& edits);
 
 // The same from XML text in memory (tests, embedding programs): errors and Vehicle::file name
 // `display_name` (e.g. "inline.xml") where they would name the file. An aircraft names no other file

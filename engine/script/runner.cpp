@@ -227,6 +227,19 @@ bool start(const Scenario& s, Simulation& sim, std::ostream* log, RunResult& res
     return true;
 }
 
+void follow(RunWatch& w, Simulation& sim)
+{
+    for (std::size_t i = 0; i < w.signals.size(); ++i) {
+        const double v = sim.signal(w.signals[i]);
+        if (std::isnan(v) || std::isnan(w.min[i])) {
+            w.min[i] = w.max[i] = std::numeric_limits<double>::quiet_NaN();
+            continue;
+        }
+        w.min[i] = std::min(w.min[i], v);
+        w.max[i] = std::max(w.max[i], v);
+    }
+}
+
 void save(const Scenario& s, Simulation& sim, const Runner& runner, std::uint64_t iteration, bool limit_was_exceeded,
           std::vector<std::unique_ptr<CsvWriter>>& writers, const std::filesystem::path& file, std::ostream* log)
 {
@@ -289,8 +302,17 @@ RunResult run_scenario(const Scenario& s, Simulation& sim, const std::filesystem
         for (SignalId id : s.end_when->signals())
             sim.watch(id);
 
+    RunWatch* watch = options.watch;
+    if (watch) {
+        for (SignalId id : watch->signals)
+            sim.watch(id);
+        watch->min.assign(watch->signals.size(), std::numeric_limits<double>::infinity());
+        watch->max.assign(watch->signals.size(), -std::numeric_limits<double>::infinity());
+    }
+
     Runner runner(s, sim, log, resume ? &resume->run : nullptr);
     bool saved = !options.save_at;
+    RunEnd end = RunEnd::failed;
     const bool has_limits = !sim.vehicle().limits.empty();
     bool limit_was_exceeded = resume && resume->run.limit_was_exceeded;
     for (std::uint64_t n = resume ? resume->run.iteration : 0;; ++n) {
@@ -318,6 +340,8 @@ RunResult run_scenario(const Scenario& s, Simulation& sim, const std::filesystem
             }
             limit_was_exceeded = exceeded;
         }
+        if (watch)
+            follow(*watch, sim);
         const bool go_on = !limit_ends && runner.events();
         if (!runner.failure().empty()) {
             result.failure = runner.failure();
@@ -333,10 +357,18 @@ RunResult run_scenario(const Scenario& s, Simulation& sim, const std::filesystem
                 w.value(from_si(sim.signal(c.signal), c.unit));
             w.end_row();
         }
-        if (last)
+        if (last) {
+            end = limit_ends ? RunEnd::limit_ended : RunEnd::completed;
             break;
+        }
+        if (options.interrupt && options.interrupt->load(std::memory_order_relaxed)) {
+            result.failure = "interrupted at t = " + std::to_string(sim.time()) + " s";
+            end = RunEnd::interrupted;
+            break;
+        }
         if (!sim.step()) {
             result.failure = sim.failure();
+            end = RunEnd::non_finite;
             break;
         }
     }
@@ -345,6 +377,7 @@ RunResult run_scenario(const Scenario& s, Simulation& sim, const std::filesystem
                          std::to_string(*options.save_at) + " s: no checkpoint was written";
 
     result.ok = result.failure.empty();
+    result.end = result.ok ? end : end == RunEnd::completed || end == RunEnd::limit_ended ? RunEnd::failed : end;
     result.steps = sim.steps();
     result.simulated_time = sim.time() - s.start_time;
     for (auto& w : writers) {

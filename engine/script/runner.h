@@ -4,6 +4,7 @@
 #include "script/scenario.h"
 #include "sim/simulation.h"
 
+#include <atomic>
 #include <filesystem>
 #include <iosfwd>
 #include <optional>
@@ -14,16 +15,35 @@ namespace kestrel {
 
 struct Checkpoint;
 
+// Signals followed over a whole run, every step from the start: their extremes, in SI.
+struct RunWatch {
+    std::vector<SignalId> signals;
+    std::vector<double> min, max; // filled by the run, one per signal (NaN once a value was NaN)
+};
+
 struct RunOptions {
     // Write a checkpoint at the first step whose time reaches save_at (before its events) and fly on.
     std::optional<double> save_at;
     std::filesystem::path save_file;
     // Go on from this checkpoint (see script/checkpoint.h) instead of starting.
     const Checkpoint* resume = nullptr;
+    // Set by another thread (a Ctrl-C handler) to stop the run at its next step, as interrupted.
+    const std::atomic<bool>* interrupt = nullptr;
+    RunWatch* watch = nullptr;
+};
+
+// How a run ended.
+enum class RunEnd {
+    completed,   // to its end time, or by <end when> or an <end> action
+    limit_ended, // an aircraft limit ended the flight (<limits action="end">): complete outputs
+    non_finite,  // a state went non-finite
+    failed,      // a trim that did not converge, <limits action="fail">, a checkpoint not reached
+    interrupted, // RunOptions::interrupt was set
 };
 
 struct RunResult {
     bool ok = false;
+    RunEnd end = RunEnd::failed;
     std::string failure;               // why the run stopped early
     double simulated_time = 0.0;       // [s]
     std::uint64_t steps = 0;

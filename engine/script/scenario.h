@@ -8,8 +8,10 @@
 #include "trim/trim.h"
 #include "model/vehicle.h"
 #include "xml/units.h"
+#include "xml/xml_edit.h"
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -88,5 +90,15 @@ class Registry;
 // Loads a script and the aircraft it names. Throws LoadError for any bad input.
 Scenario load_scenario(const std::filesystem::path& path, const Registry& registry);
 Scenario load_scenario(const std::filesystem::path& path);
+
+// How a batch loads one of its flights: value edits to the script and to its aircraft, and where the
+// vehicle comes from (flights that fly the same aircraft file with the same edits share one).
+struct ScenarioEdits {
+    std::vector<XmlEdit> script;
+    std::vector<XmlEdit> aircraft;
+    // Gives the vehicle of the resolved aircraft file with `aircraft` applied; load_vehicle when empty.
+    std::function<std::shared_ptr<const Vehicle>(const std::filesystem::path& aircraft_file)> vehicle;
+};
+Scenario load_scenario(const std::filesystem::path& path, const Registry& registry, const ScenarioEdits& edits);
 
 } // namespace kestrel

@@ -170,7 +170,12 @@ OutputSpec read_output(const XmlNode& node, const Vehicle& vehicle, double step)
 
 Scenario load_scenario(const std::filesystem::path& path, const Registry& registry)
 {
-    XmlDocument doc(path);
+    return load_scenario(path, registry, ScenarioEdits{});
+}
+
+Scenario load_scenario(const std::filesystem::path& path, const Registry& registry, const ScenarioEdits& edits)
+{
+    XmlDocument doc(path, edits.script);
     XmlNode root = doc.root("script");
     Scenario s;
     s.file = path;
@@ -190,7 +195,7 @@ Scenario load_scenario(const std::filesystem::path& path, const Registry& regist
     if (!std::filesystem::is_regular_file(aircraft_file, ec))
         aircraft.fail("aircraft file '" + aircraft_file.string() + "' is not a regular file");
     s.notes.push_back("aircraft: " + aircraft_file.string());
-    s.vehicle = load_vehicle(aircraft_file, registry);
+    s.vehicle = edits.vehicle ? edits.vehicle(aircraft_file) : load_vehicle(aircraft_file, registry, edits.aircraft);
 
     s.environment.planet = read_planet(root.child("planet"));
     s.environment.atmosphere = read_atmosphere(root.child("atmosphere"));

@@ -85,6 +85,11 @@ XmlDocument::XmlDocument(const std::filesystem::path& path) : path_(path), file_
     parse(content);
 }
 
+XmlDocument::XmlDocument(const std::filesystem::path& path, const std::vector<XmlEdit>& edits) : XmlDocument(path)
+{
+    apply_edits(doc_, file_, edits);
+}
+
 XmlDocument XmlDocument::from_text(std::string text, std::string display_name)
 {
     return XmlDocument(FromText{}, std::move(text), std::move(display_name));

@@ -4,6 +4,7 @@
 
 #include "xml/error.h"
 #include "xml/units.h"
+#include "xml/xml_edit.h"
 
 #include <tinyxml2.h>
 
@@ -32,6 +33,9 @@ class XmlDocument {
 public:
     // Reads and parses `path`; throws LoadError for a missing, oversized or malformed file.
     explicit XmlDocument(const std::filesystem::path& path);
+    // The same with `edits` applied after the parse (xml/xml_edit.h); errors in an edited value are
+    // located at the edited element's line of this file.
+    XmlDocument(const std::filesystem::path& path, const std::vector<XmlEdit>& edits);
     // Parses `text` held in memory, with the limits and located errors of a file: messages name
     // `display_name` (e.g. "inline.xml") where they would name the file. There is no file, so path()
     // is empty; a reader that resolves a name relative to the document resolves it against the

@@ -16,7 +16,9 @@ void usage(std::ostream& out)
            "                               write its CSV outputs under DIR (default: out/)\n"
            "  signals FILE                 list every signal of an aircraft or script, with its SI unit\n"
            "  compare RUN.csv REF.csv ...  compare an output with a reference (kestrel compare --help)\n"
-           "  trim SCRIPT [--fly SECONDS]  trim a script's aircraft per its <trim> and print the result\n";
+           "  trim SCRIPT [--fly SECONDS]  trim a script's aircraft per its <trim> and print the result\n"
+           "  batch BATCH.xml|SCRIPT...    fly a sweep, a dispersion or several scripts on every core, with a\n"
+           "                               summary CSV (kestrel batch --help); batch merge joins shards\n";
 }
 
 } // namespace
@@ -39,6 +41,8 @@ int main(int argc, char** argv)
             return command_compare(args);
         if (command == "trim")
             return command_trim(args);
+        if (command == "batch")
+            return command_batch(args);
     } catch (const std::exception& e) {
         // Every expected failure is reported by the commands; this is the last line of defence.
         std::cerr << "kestrel: error: " << e.what() << "\n";

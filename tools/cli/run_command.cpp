@@ -2,7 +2,9 @@
 #include "commands.h"
 
 #include "script/checkpoint.h"
+#include "components/registry.h"
 #include "script/runner.h"
+#include "xml/document.h"
 #include "xml/error.h"
 
 #include <charconv>
@@ -47,11 +49,47 @@ std::optional<double> seconds(const std::string& text)
     return v;
 }
 
+namespace {
+
+// "--set aircraft/mass/total=800 kg": an edit of the script (script/…) or of its aircraft (aircraft/…).
+bool parse_set(const std::string& arg, kestrel::ScenarioEdits& edits)
+{
+    const auto eq = arg.find('=', arg.rfind(']') == std::string::npos ? 0 : arg.rfind(']'));
+    if (eq == std::string::npos || eq == 0 || eq + 1 == arg.size()) {
+        std::cerr << "kestrel run: --set wants PATH=VALUE, not '" << arg << "'\n";
+        return false;
+    }
+    kestrel::XmlEdit e;
+    e.path = arg.substr(0, eq);
+    std::string value = arg.substr(eq + 1);
+    if (const auto space = value.find(' '); space != std::string::npos) {
+        e.unit = value.substr(value.find_first_not_of(' ', space));
+        value.resize(space);
+    }
+    e.value = value;
+    e.origin_file = "--set";
+    e.origin_element = "'" + arg + "'";
+    if (!kestrel::parse_number(e.value)) {
+        std::cerr << "kestrel run: --set " << arg << ": '" << e.value << "' is not a finite number\n";
+        return false;
+    }
+    const std::string root = e.path.substr(0, e.path.find_first_of("/@#["));
+    if (root != "script" && root != "aircraft") {
+        std::cerr << "kestrel run: --set " << arg << ": the path must start with script/ or aircraft/\n";
+        return false;
+    }
+    (root == "script" ? edits.script : edits.aircraft).push_back(std::move(e));
+    return true;
+}
+
+} // namespace
+
 int command_run(const std::vector<std::string>& args)
 {
     std::string script;
     std::filesystem::path out_dir = "out";
     kestrel::RunOptions options;
+    kestrel::ScenarioEdits edits;
     std::filesystem::path resume_file;
     for (std::size_t i = 0; i < args.size(); ++i) {
         if (args[i] == "--out" && i + 1 < args.size())
@@ -64,10 +102,16 @@ int command_run(const std::vector<std::string>& args)
             }
             options.save_file = args[i + 2];
             i += 2;
+        } else if (args[i] == "--set" && i + 1 < args.size()) {
+            if (!parse_set(args[++i], edits))
+                return 2;
         } else if (args[i] == "--resume" && i + 1 < args.size())
             resume_file = args[++i];
         else if (args[i] == "--help") {
-            std::cout << "usage: kestrel run [SCRIPT] [--out DIR] [--save-at T FILE] [--resume FILE]\n"
+            std::cout << "usage: kestrel run [SCRIPT] [--out DIR] [--set PATH=VALUE]... [--save-at T FILE] [--resume FILE]\n"
+                         "  --set PATH=VALUE  set a script or aircraft value first, as a batch sweep does: PATH as in\n"
+                         "                    schemas/batch.md (script/initial/height, aircraft/mass/total), VALUE a\n"
+                         "                    number with an optional unit (\"800 kg\")\n"
                          "  --save-at T FILE  write a checkpoint at simulated time T [s] and fly on\n"
                          "  --resume FILE     go on from a checkpoint (its script unless SCRIPT is given)\n"
                          "exit status: 0 flown, 1 bad input, 2 bad usage, 3 the run failed (outputs kept as\n"
@@ -89,7 +133,9 @@ int command_run(const std::vector<std::string>& args)
     try {
         if (script.empty())
             script = resume_file.empty() ? KESTREL_DEFAULT_SCRIPT : kestrel::checkpoint_script(resume_file).string();
-        scenario = kestrel::load_scenario(script);
+        kestrel::Registry registry;
+        kestrel::register_builtin_components(registry);
+        scenario = kestrel::load_scenario(script, registry, edits);
         sim.emplace(scenario->vehicle, scenario->environment, scenario->step);
         if (!resume_file.empty()) {
             std::cerr << "resuming from " << std::filesystem::absolute(resume_file).string() << "\n";
