@@ -153,7 +153,8 @@ std::vector<SignalId> summary_signals(const BatchSpec& spec, const Vehicle& vehi
         const Dimension& d = vehicle.signals.info(*id).dim;
         if (!v.unit.empty() && !(v.to.dim == d))
             throw LoadError(v.origin_file, v.origin_line, v.origin_element,
-                            "unit '" + v.unit + "' is not " + describe(d) + ", the dimension of " + v.signal);
+                            "unit '" + v.unit + "' measures " + describe(v.to.dim) + ", not " + describe(d) + " (the dimension of " +
+                                v.signal + ")");
         ids.push_back(*id);
     }
     return ids;
