@@ -16,7 +16,11 @@ void usage(std::ostream& out)
            "                               write its CSV outputs under DIR (default: out/)\n"
            "  signals FILE                 list every signal of an aircraft or script, with its SI unit\n"
            "  compare RUN.csv REF.csv ...  compare an output with a reference (kestrel compare --help)\n"
-           "  trim SCRIPT [--fly SECONDS]  trim a script's aircraft per its <trim> and print the result\n";
+           "  trim SCRIPT [--fly SECONDS]  trim a script's aircraft per its <trim> and print the result\n"
+           "  report RUN.csv [REF.csv ...] -o REPORT.html\n"
+           "                               one HTML page: errors, verdict and plots (kestrel report --help)\n"
+           "  plot FILE.csv [REF.csv ...] --y COL -o OUT.svg|OUT.png\n"
+           "                               one plot as SVG or PNG (kestrel plot --help)\n";
 }
 
 } // namespace
@@ -39,6 +43,10 @@ int main(int argc, char** argv)
             return command_compare(args);
         if (command == "trim")
             return command_trim(args);
+        if (command == "report")
+            return command_report(args);
+        if (command == "plot")
+            return command_plot(args);
     } catch (const std::exception& e) {
         // Every expected failure is reported by the commands; this is the last line of defence.
         std::cerr << "kestrel: error: " << e.what() << "\n";
