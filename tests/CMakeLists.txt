@@ -91,3 +91,11 @@ endforeach()
 add_test(NAME "engine/README.md shows the drag chute's registration line as builtin.cpp has it"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/page_shows.sh --line ${CMAKE_SOURCE_DIR}/engine/README.md
                  "engine/components/builtin.cpp line" ${CMAKE_SOURCE_DIR}/engine/components/builtin.cpp)
+
+# kestrel report in a browser: NASA case 1 against a perturbed copy, each plot drawn in headless Chromium.
+set(name "kestrel report of NASA case 1 against a perturbed copy draws every plot in headless Chromium")
+add_test(NAME "${name}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/report_screenshot.sh $<TARGET_FILE:kestrel> ${CMAKE_SOURCE_DIR})
+set_tests_properties("${name}" PROPERTIES SKIP_REGULAR_EXPRESSION "KESTREL-SKIP" TIMEOUT 60)
+set(name "kestrel plot writes a report image as PNG through rsvg-convert and as standalone SVG")
+add_test(NAME "${name}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/plot_png.sh $<TARGET_FILE:kestrel>)
+set_tests_properties("${name}" PROPERTIES SKIP_REGULAR_EXPRESSION "KESTREL-SKIP")

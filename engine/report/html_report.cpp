@@ -150,7 +150,7 @@ Report make_report(const CsvTable& run, const std::vector<CsvTable>& refs, Repor
     if (report.compared)
         body += std::string("<p>Overall: <span class=\"verdict overall ") +
                 (report.passed ? "pass\">PASS" : "fail\">FAIL") + "</span> <span class=\"note\">(" +
-                std::to_string(report.failed) + " tolerated columns out of tolerance, as kestrel compare decides)</span></p>\n";
+                std::to_string(report.failed) + " tolerated column(s) out of tolerance, as kestrel compare decides)</span></p>\n";
     body += sections;
 
     std::vector<const CsvTable*> tables{&run};

@@ -15,7 +15,12 @@
 
 #include <catch2/catch.hpp>
 
+#include <sys/wait.h>
+
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <utility>
 #include <cstdio>
 #include <limits>
 #include <sstream>
@@ -66,7 +71,7 @@ PlotSeries line(const std::string& label, std::vector<double> x, std::vector<dou
 
 } // namespace
 
-TEST_CASE("an SVG plot has both axes, ticks with labels, axis titles with units and one path and legend entry per series",
+TEST_CASE("report: an SVG plot has both axes, ticks with labels, axis titles with units and one path and legend entry per series",
           "[report]")
 {
     PlotSpec spec;
@@ -93,7 +98,7 @@ TEST_CASE("an SVG plot has both axes, ticks with labels, axis titles with units 
     CHECK(render_svg(spec).find("xmlns=\"http://www.w3.org/2000/svg\"") != std::string::npos);
 }
 
-TEST_CASE("plot text is escaped, and no report text can hold the string http", "[report]")
+TEST_CASE("report: plot text is escaped, and no report text can hold the string http", "[report]")
 {
     CHECK(escape_markup("a<b & \"c\"") == "a&lt;b &amp; &quot;c&quot;");
     CHECK(escape_markup("see HTTP and https") == "see &#72;TTP and &#104;ttps");
@@ -110,7 +115,7 @@ TEST_CASE("plot text is escaped, and no report text can hold the string http", "
     CHECK(count(report.html, "<svg class=\"plot\"") == 2);  // height and speed_kt, both in the REF
 }
 
-TEST_CASE("column units come from NAME [UNIT] headers or NASA-style suffixes that parse as units", "[report]")
+TEST_CASE("report: column units come from NAME [UNIT] headers or NASA-style suffixes that parse as units", "[report]")
 {
     CHECK(column_label("velocity/u [ft/s]").name == "velocity/u");
     CHECK(column_label("velocity/u [ft/s]").unit == "ft/s");
@@ -128,7 +133,7 @@ TEST_CASE("column units come from NAME [UNIT] headers or NASA-style suffixes tha
                       "--signals: run.csv has no column 'heigth'; its columns: time, height [ft]");
 }
 
-TEST_CASE("the report's PASS or FAIL is the decision of kestrel compare under the same tolerances", "[report]")
+TEST_CASE("report: the report's PASS or FAIL is the decision of kestrel compare under the same tolerances", "[report]")
 {
     test::TempDir dir("report");
     const auto run = dir.write("run.csv", run_csv(100, 0.0)).string();
@@ -150,7 +155,7 @@ TEST_CASE("the report's PASS or FAIL is the decision of kestrel compare under th
     }
 }
 
-TEST_CASE("the report plots the signals asked for and names the columns a RUN has when one is missing", "[report]")
+TEST_CASE("report: the report plots the signals asked for and names the columns a RUN has when one is missing", "[report]")
 {
     test::TempDir dir("report");
     const CsvTable run = read_csv(dir.write("run.csv", run_csv(20, 0.0)).string());
@@ -165,7 +170,7 @@ TEST_CASE("the report plots the signals asked for and names the columns a RUN ha
     CHECK(count(report.html, "<svg class=\"plot\"") == 2);
 }
 
-TEST_CASE("decimation bounds the points per pixel column and keeps a one-sample spike", "[report]")
+TEST_CASE("report: decimation bounds the points per pixel column and keeps a one-sample spike", "[report]")
 {
     const std::size_t n = 100000;
     std::vector<double> x(n), y(n);
@@ -189,7 +194,7 @@ TEST_CASE("decimation bounds the points per pixel column and keeps a one-sample 
     CHECK(runs[0].back().x == x.back());
 }
 
-TEST_CASE("a 100 000-row run gives a small report whose plot still reaches its spike", "[report]")
+TEST_CASE("report: a 100 000-row run gives a small report whose plot still reaches its spike", "[report]")
 {
     test::TempDir dir("report");
     std::string text = run_csv(100000, 0.0);
@@ -199,12 +204,12 @@ TEST_CASE("a 100 000-row run gives a small report whose plot still reaches its s
     spiked.columns[1][70000] = 1e6;
     const Report report = make_report(run, {spiked}, {});
     CHECK(report.html.size() < 500000);
-    CHECK_FALSE(report.passed == false);  // no tolerance given: nothing fails
+    CHECK(report.passed);  // no tolerance given: nothing fails
     // The spike sets the y range: the top tick is at least 1e6.
     CHECK(report.html.find(">1000000</text>") != std::string::npos);
 }
 
-TEST_CASE("NaN and infinite values break a curve into runs, a gap each", "[report]")
+TEST_CASE("report: NaN and infinite values break a curve into runs, a gap each", "[report]")
 {
     const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
     const std::vector<double> x{0, 1, 2, 3, 4, 5, 6, 7};
@@ -223,7 +228,7 @@ TEST_CASE("NaN and infinite values break a curve into runs, a gap each", "[repor
     CHECK(svg.find("inf") == std::string::npos);
 }
 
-TEST_CASE("a constant column gets a y range of non-zero width around its value", "[report]")
+TEST_CASE("report: a constant column gets a y range of non-zero width around its value", "[report]")
 {
     for (const double v : {0.0, 5.0, -2.5e7}) {
         const Ticks t = nice_ticks(v, v);
@@ -242,7 +247,7 @@ TEST_CASE("a constant column gets a y range of non-zero width around its value",
     CHECK(tick_label(2.5e7, 5e6) == "2.5e+07");
 }
 
-TEST_CASE("a batch summary is read with quoted fields holding commas, quotes and line breaks", "[report]")
+TEST_CASE("report: a batch summary is read with quoted fields holding commas, quotes and line breaks", "[report]")
 {
     const TextCsv csv = parse_text_csv(summary_text, "summary.csv");
     REQUIRE(csv.records.size() == 5);
@@ -267,7 +272,7 @@ TEST_CASE("a batch summary is read with quoted fields holding commas, quotes and
     CHECK_THROWS_WITH(parse_text_csv("index,detail\n0,\"open\n", "s.csv"), Catch::Contains("s.csv:2: error: a quoted"));
 }
 
-TEST_CASE("a batch summary plots each value against the first parameter, a series per second parameter value, "
+TEST_CASE("report: a batch summary plots each value against the first parameter, a series per second parameter value, "
           "failed flights as crosses",
           "[report]")
 {
@@ -298,4 +303,53 @@ TEST_CASE("a batch summary plots each value against the first parameter, a serie
     options.y = {"min height"};
     CHECK_THROWS_WITH(make_summary_report(s, options),
                       Catch::Contains("its value columns) has no column 'min height'; its columns: end height [ft]"));
+}
+
+namespace {
+
+// Runs `kestrel ARGS` with its output to files in `dir`; returns the exit code and stderr.
+std::pair<int, std::string> kestrel_cli(const test::TempDir& dir, const std::string& args)
+{
+    const std::string cmd = std::string("\"") + KESTREL_CLI + "\" " + args + " >\"" + (dir.path / "stdout").string() +
+                            "\" 2>\"" + (dir.path / "stderr").string() + "\"";
+    const int status = std::system(cmd.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, test::read_file(dir.path / "stderr")};
+}
+
+} // namespace
+
+TEST_CASE("report: kestrel report writes a batch summary's page, and exits 2 for usage and 1 for a bad file, "
+          "writing nothing",
+          "[report]")
+{
+    test::TempDir dir("report");
+    const std::string summary = dir.write("summary.csv", summary_text).string();
+    const std::string run = dir.write("run.csv", run_csv(30, 0.0)).string();
+    const std::string page = (dir.path / "page.html").string();
+    const auto q = [](const std::string& s) { return "\"" + s + "\""; };
+
+    CHECK(kestrel_cli(dir, "report " + q(summary) + " --x flaps --y \"end height\" -o " + q(page)).first == 0);
+    const std::string html = test::read_file(page);
+    CHECK(count(html, "<svg class=\"plot\"") == 1);
+    CHECK(html.find("over-g at t = 6 s, &quot;wing&quot;") != std::string::npos);
+    std::filesystem::remove(page);
+
+    const auto [missing_rc, missing_err] = kestrel_cli(dir, "report " + q(run + ".nope") + " -o " + q(page));
+    CHECK(missing_rc == 1);
+    CHECK_THAT(missing_err, Catch::Contains("run.csv.nope: error: cannot open file"));
+    const auto [column_rc, column_err] = kestrel_cli(dir, "report " + q(run) + " --signals altitude -o " + q(page));
+    CHECK(column_rc == 2);
+    CHECK_THAT(column_err, Catch::Contains("no column 'altitude'; its columns: time, height [ft], speed_kt"));
+    CHECK(kestrel_cli(dir, "report " + q(run) + " --frobnicate -o " + q(page)).first == 2);
+    CHECK(kestrel_cli(dir, "report " + q(run)).first == 2);  // no -o
+    CHECK(kestrel_cli(dir, "report " + q(summary) + " " + q(run) + " -o " + q(page)).first == 2);
+    const std::string bad = dir.write("bad.csv", "time,x\n0,1\n1,oops\n").string();
+    const auto [bad_rc, bad_err] = kestrel_cli(dir, "report " + q(bad) + " -o " + q(page));
+    CHECK(bad_rc == 1);
+    CHECK_THAT(bad_err, Catch::Contains("bad.csv:3: error"));
+    CHECK_FALSE(std::filesystem::exists(page));
+    CHECK_FALSE(std::filesystem::exists(page + ".partial"));
+
+    CHECK(kestrel_cli(dir, "report " + q(run) + " " + q(run) + " --rel 'height*=1e-9' -o " + q(page)).first == 0);
+    CHECK(test::read_file(page).find("verdict overall pass\">PASS") != std::string::npos);
 }

@@ -139,7 +139,10 @@ int command_plot(const std::vector<std::string>& args)
             std::vector<std::string> yh;
             for (const auto& y : ys)
                 yh.push_back(tables[0].header[kestrel::require_column(tables[0].header, y, "--y", files[0])]);
-            spec = kestrel::table_plot(pointers, xh, yh, std::string());
+            std::string joined;
+            for (const auto& h : yh)
+                joined += (joined.empty() ? "" : ", ") + h;
+            spec = kestrel::table_plot(pointers, xh, yh, joined);
         }
         if (!title.empty())
             spec.title = title;
