@@ -18,7 +18,11 @@ void usage(std::ostream& out)
            "  compare RUN.csv REF.csv ...  compare an output with a reference (kestrel compare --help)\n"
            "  trim SCRIPT [--fly SECONDS]  trim a script's aircraft per its <trim> and print the result\n"
            "  batch BATCH.xml|SCRIPT...    fly a sweep, a dispersion or several scripts on every core, with a\n"
-           "                               summary CSV (kestrel batch --help); batch merge joins shards\n";
+           "                               summary CSV (kestrel batch --help); batch merge joins shards\n"
+           "  report RUN.csv [REF.csv ...] -o REPORT.html\n"
+           "                               one HTML page: errors, verdict and plots (kestrel report --help)\n"
+           "  plot FILE.csv [REF.csv ...] --y COL -o OUT.svg|OUT.png\n"
+           "                               one plot as SVG or PNG (kestrel plot --help)\n";
 }
 
 } // namespace
@@ -43,6 +47,10 @@ int main(int argc, char** argv)
             return command_trim(args);
         if (command == "batch")
             return command_batch(args);
+        if (command == "report")
+            return command_report(args);
+        if (command == "plot")
+            return command_plot(args);
     } catch (const std::exception& e) {
         // Every expected failure is reported by the commands; this is the last line of defence.
         std::cerr << "kestrel: error: " << e.what() << "\n";
