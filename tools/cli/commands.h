@@ -10,9 +10,6 @@ int command_run(const std::vector<std::string>& args);
 int command_signals(const std::vector<std::string>& args);
 int command_compare(const std::vector<std::string>& args);
 int command_trim(const std::vector<std::string>& args);
-<<<<<<< HEAD
 int command_batch(const std::vector<std::string>& args);
-=======
 int command_report(const std::vector<std::string>& args);
 int command_plot(const std::vector<std::string>& args);
->>>>>>> report
