@@ -99,3 +99,8 @@ set_tests_properties("${name}" PROPERTIES SKIP_REGULAR_EXPRESSION "KESTREL-SKIP"
 set(name "kestrel plot writes a report image as PNG through rsvg-convert and as standalone SVG")
 add_test(NAME "${name}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/plot_png.sh $<TARGET_FILE:kestrel>)
 set_tests_properties("${name}" PROPERTIES SKIP_REGULAR_EXPRESSION "KESTREL-SKIP")
+
+# kestrel batch through the command line: the bundled sweep, its flights again by kestrel run --set,
+# shards merged, bad shards, Ctrl-C.
+add_test(NAME "kestrel batch flies the C172 takeoff sweep like kestrel run --set, merges shards and stops on Ctrl-C"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/batch_cli.sh $<TARGET_FILE:kestrel> ${CMAKE_SOURCE_DIR})

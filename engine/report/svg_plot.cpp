@@ -90,7 +90,13 @@ void series(std::string& s, const Frame& f, const PlotSeries& ser, std::size_t i
 {
     std::string d;
     const int columns = std::max(1, static_cast<int>(f.width));
-    for (const auto& run : decimate(ser.x, ser.y, f.xt.lo, f.xt.hi, columns)) {
+    // The line joins the flights that flew: a failed flight's value (a crash's end time, say) is no
+    // point of the trend, so the line breaks there and only its cross shows.
+    std::vector<double> line_y = ser.y;
+    for (std::size_t k = 0; k < std::min(line_y.size(), ser.failed.size()); ++k)
+        if (ser.failed[k])
+            line_y[k] = std::numeric_limits<double>::quiet_NaN();
+    for (const auto& run : decimate(ser.x, line_y, f.xt.lo, f.xt.hi, columns)) {
         char op = 'M';
         for (const PlotPoint& p : run) {
             d += op + coord(f.px(p.x)) + "," + coord(f.py(p.y));
