@@ -6,6 +6,8 @@
 #include "xml/error.h"
 
 #include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -152,6 +154,8 @@ BatchResult run_batch(const BatchSpec& spec, const Registry& registry, VehicleCa
     result.flights.resize(end - result.first);
 
     std::atomic<std::uint64_t> next{result.first}, done{0}, failed{0}, steps{0};
+    std::mutex mutex;
+    std::condition_variable flown;
     const auto stopped = [&] { return options.interrupt && options.interrupt->load(std::memory_order_relaxed); };
     const auto work = [&] {
         for (;;) {
@@ -165,7 +169,11 @@ BatchResult run_batch(const BatchSpec& spec, const Registry& registry, VehicleCa
             steps += o.steps;
             if (o.status != FlightStatus::ok)
                 ++failed;
-            ++done;
+            {
+                std::lock_guard lock(mutex);
+                ++done;
+            }
+            flown.notify_all();
         }
     };
     unsigned threads = options.threads ? options.threads : std::max(1u, std::thread::hardware_concurrency());
@@ -179,9 +187,14 @@ BatchResult run_batch(const BatchSpec& spec, const Registry& registry, VehicleCa
         std::vector<std::jthread> pool;
         for (unsigned t = 0; t < threads; ++t)
             pool.emplace_back(work);
+        // Woken by each finished flight, so the batch ends when its last flight does.
+        std::unique_lock lock(mutex);
         while (done.load() < end - result.first && !stopped()) {
+            lock.unlock();
             report();
-            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+            lock.lock();
+            flown.wait_for(lock, std::chrono::milliseconds(100),
+                           [&] { return done.load() == end - result.first || stopped(); });
         }
     }
     report();

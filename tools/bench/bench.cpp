@@ -1,6 +1,8 @@
 // kestrel_bench: steps per second with and without CSV output, load time, the cost of one CSV value,
 // and batch throughput on one and two threads (Google Benchmark).
 #include "bench_cases.h"
+#include "batch/batch_run.h"
+#include "components/registry.h"
 #include "io/csv_writer.h"
 
 #include <benchmark/benchmark.h>
@@ -110,6 +112,31 @@ void batch(benchmark::State& state, const kestrel::bench::BenchCase& c)
     state.SetItemsProcessed(state.iterations() * flights * steps_each);
 }
 
+// kestrel batch's own machinery over the bundled C172 takeoff sweep (12 flights of 20 000 to 27 000 steps,
+// loads, outputs and summary included); counters give flights and RK4 steps per second of wall time.
+void batch_sweep(benchmark::State& state)
+{
+    const auto file = kestrel::bench::source_dir() / "scripts/batch/c172_takeoff_sweep.xml";
+    kestrel::Registry registry;
+    kestrel::register_builtin_components(registry);
+    const kestrel::BatchSpec spec = kestrel::read_batch(file);
+    const auto out = std::filesystem::temp_directory_path() / "kestrel_bench_batch";
+    double flights = 0.0, steps = 0.0;
+    for (auto _ : state) {
+        kestrel::VehicleCache vehicles(registry, kestrel::keep_vehicles(spec));
+        kestrel::check_batch(spec, registry, vehicles, {});
+        kestrel::BatchOptions options;
+        options.threads = static_cast<unsigned>(state.range(0));
+        options.out = out;
+        const auto r = kestrel::run_batch(spec, registry, vehicles, options);
+        flights += static_cast<double>(r.flights.size());
+        steps += static_cast<double>(r.steps);
+    }
+    std::filesystem::remove_all(out);
+    state.counters["flights_per_s"] = benchmark::Counter(flights, benchmark::Counter::kIsRate);
+    state.counters["steps_per_s"] = benchmark::Counter(steps, benchmark::Counter::kIsRate);
+}
+
 int register_all()
 {
     for (const auto& c : cases) {
@@ -125,6 +152,9 @@ int register_all()
             benchmark::kMillisecond);
     }
     benchmark::RegisterBenchmark("csv_value", csv_value);
+    if (std::filesystem::exists(kestrel::bench::source_dir() / "scripts/batch/c172_takeoff_sweep.xml"))
+        benchmark::RegisterBenchmark("batch_sweep/c172_takeoff", batch_sweep)->Arg(1)->Arg(2)->UseRealTime()->Unit(
+            benchmark::kSecond);
     return 0;
 }
 
