@@ -91,3 +91,7 @@ endforeach()
 add_test(NAME "engine/README.md shows the drag chute's registration line as builtin.cpp has it"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/page_shows.sh --line ${CMAKE_SOURCE_DIR}/engine/README.md
                  "engine/components/builtin.cpp line" ${CMAKE_SOURCE_DIR}/engine/components/builtin.cpp)
+
+# tools/kestrel runs bootstrap exactly when an input of the build changed (on a fake tree).
+add_test(NAME "tools/kestrel rebuilds when a source is touched, added or deleted, and only then"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/kestrel_wrapper.sh ${CMAKE_SOURCE_DIR})
