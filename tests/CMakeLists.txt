@@ -95,3 +95,11 @@ add_test(NAME "engine/README.md shows the drag chute's registration line as buil
 # tools/kestrel runs bootstrap exactly when an input of the build changed (on a fake tree).
 add_test(NAME "tools/kestrel rebuilds when a source is touched, added or deleted, and only then"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/kestrel_wrapper.sh ${CMAKE_SOURCE_DIR})
+
+# tools/bench/cli_overhead, what tools/kestrel adds on an up-to-date build, prints its row (no time is
+# asserted). In the Release build's suite alone: the wrapper runs build/, whichever build the suite is of.
+if(NOT KESTREL_SANITIZE)
+  set(name "tools/bench/cli_overhead prints what tools/kestrel adds to a command")
+  add_test(NAME "${name}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cli_overhead.sh ${CMAKE_SOURCE_DIR})
+  set_tests_properties("${name}" PROPERTIES SKIP_REGULAR_EXPRESSION "KESTREL-SKIP")
+endif()
