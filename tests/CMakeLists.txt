@@ -103,3 +103,13 @@ if(NOT KESTREL_SANITIZE)
   add_test(NAME "${name}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cli_overhead.sh ${CMAKE_SOURCE_DIR})
   set_tests_properties("${name}" PROPERTIES SKIP_REGULAR_EXPRESSION "KESTREL-SKIP")
 endif()
+
+# A one-node Slurm cluster on localhost (tests/e2e/slurm_cluster.sh; skipped without slurm-wlm and munge,
+# except under CI=true). One cluster at a time: the tests share the slurm lock. It tests the cluster, not
+# the engine, so it runs in the Release build's suite alone.
+if(NOT KESTREL_SANITIZE)
+  set(name "a 4-task Slurm array flies the same script four times identically")
+  add_test(NAME "${name}"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/slurm_array_run.sh $<TARGET_FILE:kestrel> ${CMAKE_SOURCE_DIR})
+  set_tests_properties("${name}" PROPERTIES SKIP_REGULAR_EXPRESSION "KESTREL-SKIP" RESOURCE_LOCK slurm TIMEOUT 300)
+endif()
