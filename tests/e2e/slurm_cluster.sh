@@ -12,7 +12,8 @@
 #   slurm_run_array N SCRIPT LOGDIR  submits SCRIPT as tasks 1..N, waits, fails unless all completed.
 # Everything but /etc/munge/munge.key is private to DIR: its own munged socket, state, spool and pid
 # files, logs (DIR/log/DAEMON.out), and free ports, so neither a stale cluster nor a system munged can
-# collide with it. Needs root (the daemons run as root, munged as the munge user through setpriv).
+# collide with it; with its socket in DIR, munged needs no /run/munge, and none is made. Needs root (the
+# daemons run as root, munged as the munge user through setpriv).
 set -euo pipefail
 
 SLURM_DIR="" SLURM_UP_ERROR="" SLURM_NODE=""
