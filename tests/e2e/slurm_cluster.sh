@@ -21,8 +21,8 @@ SLURM_PIDS=() # munged, slurmctld, slurmd, in the order they started
 
 # A free TCP port in 20000-59999 on 127.0.0.1 and the one after it: nothing listens on either.
 slurm_free_ports() {
-    local tries p
-    for tries in $(seq 1 50); do
+    local p
+    for _ in $(seq 1 50); do
         p=$((20000 + (RANDOM * 32768 + RANDOM) % 39999))
         if [ -z "$(ss -Hltn "( sport = :$p or sport = :$((p + 1)) )" 2>/dev/null)" ]; then
             echo "$p"
@@ -233,16 +233,16 @@ slurm_unavailable() {
 # Submits SCRIPT as an array of tasks 1..N (logs in LOGDIR/task-K.log), waits for it, and fails unless
 # every task completed, printing the logs of the others.
 slurm_run_array() {
-    local n=$1 script=$2 logs=$3 job states done k
+    local n=$1 script=$2 logs=$3 job states completed k
     mkdir -p "$logs"
     job=$(sbatch --parsable --array="1-$n" --job-name=kestrel-test --chdir="$logs" \
         --output="$logs/task-%a.log" "$script") || { echo "FAIL: sbatch refused the array" >&2; return 1; }
     job=${job%%;*}
     slurm_wait_job "$job" || return 1
     states=$(scontrol show job -o "$job" 2>&1) || true
-    done=$(grep -c 'JobState=COMPLETED ' <<<"$states" || true)
-    if [ "$done" -ne "$n" ]; then
-        echo "FAIL: $done of the $n tasks of array job $job completed:" >&2
+    completed=$(grep -c 'JobState=COMPLETED ' <<<"$states" || true)
+    if [ "$completed" -ne "$n" ]; then
+        echo "FAIL: $completed of the $n tasks of array job $job completed:" >&2
         sed -E 's/.*ArrayTaskId=([0-9]+).* JobState=([A-Z_]+).* ExitCode=([0-9:]+).*/task \1: \2, exit \3/' \
             <<<"$states" | sort -n -k2 >&2
         for k in $(seq 1 "$n"); do
