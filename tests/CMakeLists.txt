@@ -104,3 +104,30 @@ set_tests_properties("${name}" PROPERTIES SKIP_REGULAR_EXPRESSION "KESTREL-SKIP"
 # shards merged, bad shards, Ctrl-C.
 add_test(NAME "kestrel batch flies the C172 takeoff sweep like kestrel run --set, merges shards and stops on Ctrl-C"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/batch_cli.sh $<TARGET_FILE:kestrel> ${CMAKE_SOURCE_DIR})
+# tools/kestrel runs bootstrap exactly when an input of the build changed (on a fake tree).
+add_test(NAME "tools/kestrel rebuilds when a source is touched, added or deleted, and only then"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/kestrel_wrapper.sh ${CMAKE_SOURCE_DIR})
+
+# tools/bench/cli_overhead, what tools/kestrel adds on an up-to-date build, prints its row (no time is
+# asserted). In the Release build's suite alone: the wrapper runs build/, whichever build the suite is of.
+if(NOT KESTREL_SANITIZE)
+  set(name "tools/bench/cli_overhead prints what tools/kestrel adds to a command")
+  add_test(NAME "${name}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cli_overhead.sh ${CMAKE_SOURCE_DIR})
+  set_tests_properties("${name}" PROPERTIES SKIP_REGULAR_EXPRESSION "KESTREL-SKIP")
+endif()
+
+# A one-node Slurm cluster on localhost (tests/e2e/slurm_cluster.sh; skipped without slurm-wlm and munge,
+# except under CI=true). One cluster at a time: the tests share the slurm lock. It tests the cluster, not
+# the engine, so it runs in the Release build's suite alone.
+if(NOT KESTREL_SANITIZE)
+  set(name "a 4-task Slurm array flies the same script four times identically")
+  add_test(NAME "${name}"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/slurm_array_run.sh $<TARGET_FILE:kestrel> ${CMAKE_SOURCE_DIR})
+  set_tests_properties("${name}" PROPERTIES SKIP_REGULAR_EXPRESSION "KESTREL-SKIP" RESOURCE_LOCK slurm TIMEOUT 300)
+endif()
+if(NOT KESTREL_SANITIZE)
+  set(name "a sweep as a 4-task Slurm job array, merged, equals one kestrel batch of it")
+  add_test(NAME "${name}"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/slurm_batch.sh $<TARGET_FILE:kestrel> ${CMAKE_SOURCE_DIR})
+  set_tests_properties("${name}" PROPERTIES SKIP_REGULAR_EXPRESSION "KESTREL-SKIP" RESOURCE_LOCK slurm TIMEOUT 300)
+endif()
