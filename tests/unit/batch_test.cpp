@@ -83,7 +83,7 @@ TEST_CASE("each flight of a sweep writes what the script edited by hand writes",
     CHECK(read_file(w.dir.path / "by_hand/drop.csv") == read_file(w.dir.path / "out" / flight_folder(6, 8) / "drop.csv"));
 }
 
-TEST_CASE("shards 1/3, 2/3 and 3/3 merge into the unsharded summary; N slices cover every flight once", "[batch]")
+TEST_CASE("shards 1/3, 2/3 and 3/3 merge into the unsharded summary, and N slices cover every flight once", "[batch]")
 {
     BatchWorld w(sweep_batch);
     const auto whole = run_batch_file(w.batch, w.dir.path / "whole", 2);
@@ -118,7 +118,7 @@ TEST_CASE("shards 1/3, 2/3 and 3/3 merge into the unsharded summary; N slices co
     }
 }
 
-TEST_CASE("a failing flight is a summary row and the others fly; statuses name what happened", "[batch]")
+TEST_CASE("a failing flight is a summary row, the others fly, and the statuses name what happened", "[batch]")
 {
     BatchWorld w(R"(<batch>
   <flight script="drop.xml"/>
