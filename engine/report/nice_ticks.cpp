@@ -37,8 +37,9 @@ Ticks nice_ticks(double lo, double hi, int target)
     const double span = std::isfinite(hi - lo) ? hi - lo : std::numeric_limits<double>::max();
     Ticks t;
     t.step = nice_step(span / std::max(target - 1, 1));
-    t.lo = std::floor(lo / t.step) * t.step;
-    t.hi = std::ceil(hi / t.step) * t.step;
+    // A range that ends a round-off past a tick (a run's time column at 30.000000000001 s) ends there.
+    t.lo = std::floor(lo / t.step + 1e-9) * t.step;
+    t.hi = std::ceil(hi / t.step - 1e-9) * t.step;
     if (!std::isfinite(t.lo) || !std::isfinite(t.hi) || !(t.hi > t.lo)) {
         t.lo = lo;
         t.hi = hi;
