@@ -18,7 +18,9 @@ add_dependencies(kestrel_tests kestrel)
 # discovery fails on a name that matches no test.
 if(KESTREL_TSAN)
   # The thread tests alone, for the ThreadSanitizer pass of tools/test: a much smaller build.
-  add_executable(kestrel_thread_tests ${CMAKE_CURRENT_SOURCE_DIR}/unit/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/unit/threads_test.cpp)
+  add_executable(kestrel_thread_tests ${CMAKE_CURRENT_SOURCE_DIR}/unit/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/unit/threads_test.cpp
+                 ${CMAKE_CURRENT_SOURCE_DIR}/unit/batch_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/support/test_kit.cpp)
+  target_include_directories(kestrel_thread_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
   target_link_libraries(kestrel_thread_tests PRIVATE kestrel_engine Catch2::Catch2 Threads::Threads)
   target_compile_definitions(kestrel_thread_tests PRIVATE
     KESTREL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

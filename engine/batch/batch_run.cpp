@@ -61,21 +61,22 @@ FlightOutcome fly(const BatchSpec& spec, const Registry& registry, VehicleCache&
     const PlannedFlight plan = plan_flight(spec, index);
     const std::filesystem::path folder = options.out / flight_folder(index, spec.count());
     std::ostringstream log;
-    Scenario scenario;
-    try {
-        scenario = load_flight(plan, registry, vehicles);
-    } catch (const std::exception& e) {
+    // Every flight has its folder and log, a flight that does not load too.
+    const auto not_loaded = [&](const std::exception& e) {
         o.status = FlightStatus::load_error;
         o.detail = one_line(e.what());
+        std::error_code ec;
+        std::filesystem::create_directories(folder, ec);
+        std::ofstream(folder / "log.txt") << e.what() << "\nstatus: load_error\n";
         return o;
-    }
+    };
+    Scenario scenario;
     std::vector<SignalId> ids;
     try {
+        scenario = load_flight(plan, registry, vehicles);
         ids = summary_signals(spec, *scenario.vehicle);
-    } catch (const LoadError& e) {
-        o.status = FlightStatus::load_error;
-        o.detail = one_line(e.what());
-        return o;
+    } catch (const std::exception& e) {
+        return not_loaded(e);
     }
     for (const auto& note : scenario.notes)
         log << note << "\n";

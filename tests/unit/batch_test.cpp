@@ -38,7 +38,7 @@ std::vector<std::string> lines(const std::string& text)
 } // namespace
 
 TEST_CASE("a sweep flies its grid (first parameter slowest) and two threads give the serial summary byte for byte",
-          "[batch]")
+          "[batch][threads]")
 {
     BatchWorld w(sweep_batch);
     const auto serial = run_batch_file(w.batch, w.dir.path / "serial", 1);
@@ -133,6 +133,7 @@ TEST_CASE("a failing flight is a summary row, the others fly, and the statuses n
     CHECK(rows[1].rfind("0,drop.xml,ok,200,2,", 0) == 0);
     CHECK(std::regex_search(rows[2], std::regex("^1,missing.xml,load_error,0,,,.*missing.xml.*no such file")));
     CHECK(rows[3].rfind("2,short.xml,ok,50,0.5,", 0) == 0);
+    CHECK(read_file(w.dir.path / "out" / flight_folder(1, 3) / "log.txt").find("status: load_error") != std::string::npos);
     CHECK(read_file(w.dir.path / "out" / flight_folder(0, 3) / "log.txt").find("status: ok") != std::string::npos);
 }
 
