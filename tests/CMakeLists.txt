@@ -6,8 +6,9 @@ include(Catch)
 # The compare command's argument parsing lives with the command line; its tests call it directly.
 file(GLOB KESTREL_UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp
      ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
-add_executable(kestrel_tests ${KESTREL_UNIT_SOURCES} ${CMAKE_SOURCE_DIR}/tools/cli/compare_args.cpp)
-target_include_directories(kestrel_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+add_executable(kestrel_tests ${KESTREL_UNIT_SOURCES} ${CMAKE_SOURCE_DIR}/tools/cli/compare_args.cpp
+               ${CMAKE_SOURCE_DIR}/tools/cli/cli_args.cpp)
+target_include_directories(kestrel_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support ${CMAKE_SOURCE_DIR}/tools/cli)
 target_link_libraries(kestrel_tests PRIVATE kestrel_engine Catch2::Catch2 Threads::Threads)
 target_compile_definitions(kestrel_tests PRIVATE
   KESTREL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

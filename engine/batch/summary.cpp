@@ -1,6 +1,7 @@
 #include "batch/summary.h"
 
 #include "io/number_format.h"
+#include "io/output_file.h"
 
 #include <cstdio>
 #include <fstream>
@@ -121,19 +122,6 @@ std::string summary_rows(const BatchSpec& spec, const BatchResult& result)
     return rows;
 }
 
-void write_text_file(const std::filesystem::path& path, const std::string& text)
-{
-    const std::filesystem::path partial = path.string() + ".partial";
-    {
-        std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-        out << text;
-        out.flush();
-        if (!out)
-            throw std::runtime_error(partial.string() + ": error: cannot write");
-    }
-    std::filesystem::rename(partial, path);
-}
-
 std::string fingerprint_batch(const BatchSpec& spec)
 {
     std::uint64_t h = 0xcbf29ce484222325ull;
@@ -148,7 +136,7 @@ std::string fingerprint_batch(const BatchSpec& spec)
 
 void write_shard_record(const std::filesystem::path& folder, const ShardRecord& r)
 {
-    write_text_file(folder / "shard.txt", "kestrel batch shard\nfingerprint " + r.fingerprint + "\nflights " +
+    write_atomic(folder / "shard.txt", "kestrel batch shard\nfingerprint " + r.fingerprint + "\nflights " +
                                               std::to_string(r.flights) + "\nshard " + std::to_string(r.k) + " of " +
                                               std::to_string(r.n) + "\ncomplete " + (r.complete ? "yes" : "no") + "\n");
 }

@@ -15,9 +15,6 @@ std::string summary_header(const BatchSpec& spec);
 // The rows of every finished flight of `result`, in index order, each ending in a line break.
 std::string summary_rows(const BatchSpec& spec, const BatchResult& result);
 
-// Writes header and rows to `path` through `path.partial` and a rename.
-void write_text_file(const std::filesystem::path& path, const std::string& text);
-
 // What a shard's folder records beside its summary so that a merge can check the shards belong
 // together and cover the batch: the batch's fingerprint, its flight count, K and N, complete or not.
 struct ShardRecord {

@@ -2,6 +2,7 @@
 // summary's statuses, comparisons and interrupts.
 #include "batch_rig.h"
 
+#include "io/output_file.h"
 #include "script/runner.h"
 
 #include <catch2/catch.hpp>
@@ -92,7 +93,7 @@ TEST_CASE("shards 1/3, 2/3 and 3/3 merge into the unsharded summary, and N slice
     for (std::uint64_t k = 3; k >= 1; --k) { // out of order on purpose
         const auto folder = w.dir.path / ("shard-" + std::to_string(k));
         const auto run = run_batch_file(w.batch, folder, 1, {k, 3});
-        write_text_file(folder / "summary.csv", run.summary);
+        write_atomic(folder / "summary.csv", run.summary);
         write_shard_record(folder, {fingerprint_batch(spec), spec.count(), k, 3, true});
         folders.push_back(folder);
     }

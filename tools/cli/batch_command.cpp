@@ -4,6 +4,7 @@
 
 #include "batch/summary.h"
 #include "components/registry.h"
+#include "io/output_file.h"
 #include "xml/error.h"
 
 #include <charconv>
@@ -97,7 +98,7 @@ int merge(const std::vector<std::string>& args)
         return 2;
     }
     try {
-        kestrel::write_text_file(out, kestrel::merge_shards(folders));
+        kestrel::write_atomic(out, kestrel::merge_shards(folders));
     } catch (const std::exception& e) {
         std::cerr << e.what() << "\n";
         return 1;
@@ -209,7 +210,7 @@ int command_batch(const std::vector<std::string>& given)
 
     const std::filesystem::path summary = folder / "summary.csv";
     try {
-        kestrel::write_text_file(summary, kestrel::summary_header(spec) + kestrel::summary_rows(spec, result));
+        kestrel::write_atomic(summary, kestrel::summary_header(spec) + kestrel::summary_rows(spec, result));
         if (sharded)
             kestrel::write_shard_record(folder, {kestrel::fingerprint_batch(spec), spec.count(), options.shard.k,
                                                  options.shard.n, !result.interrupted});

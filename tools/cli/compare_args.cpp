@@ -1,6 +1,8 @@
 // The `kestrel compare` command: argument parsing and the printed report.
 #include "io/compare.h"
 
+#include "cli_args.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -13,9 +15,6 @@ namespace kestrel {
 
 namespace {
 
-struct UsageError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
 
 std::string format(const char* fmt, double v)
 {
@@ -35,70 +34,22 @@ struct Parsed {
 Parsed parse_args(const std::vector<std::string>& args)
 {
     Parsed p;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        std::string arg = args[i];
-        std::string value;
-        bool has_value = false;
-        // --name=value form for the options that take a value (--abs=COL=TOL splits at the first '=').
-        if (arg.rfind("--", 0) == 0) {
-            if (const std::size_t eq = arg.find('='); eq != std::string::npos) {
-                value = arg.substr(eq + 1);
-                arg.resize(eq);
-                has_value = true;
-            }
-        }
-        const auto take_value = [&]() -> std::string {
-            if (has_value)
-                return value;
-            if (i + 1 >= args.size())
-                throw UsageError(arg + " needs a value");
-            return args[++i];
-        };
-        const auto no_value = [&] {
-            if (has_value)
-                throw UsageError(arg + " takes no value");
-        };
-
-        if (arg == "--help" || arg == "-h") {
+    ArgReader r(args);
+    while (r.next()) {
+        if (r.arg() == "--help" || r.arg() == "-h") {
             p.help = true;
             return p;
-        } else if (arg == "--abs" || arg == "--rel") {
-            const std::string v = take_value();
-            try {
-                p.options.rules.push_back(parse_tolerance_option(arg, v));
-            } catch (const std::runtime_error& e) {
-                throw UsageError(e.what());
-            }
-        } else if (arg == "--angle") {
-            ToleranceRule rule;
-            rule.patterns.push_back(take_value());
-            rule.angle = true;
-            rule.origin = "--angle " + rule.patterns.back();
-            p.options.rules.push_back(std::move(rule));
-        } else if (arg == "--tolerances") {
-            for (auto& rule : read_tolerance_file(take_value()))  // errors: FILE:LINE, exit 2
-                p.options.rules.push_back(std::move(rule));
-        } else if (arg == "--time") {
-            p.options.time_column = take_value();
-            if (p.options.time_column.empty())
-                throw UsageError("--time needs a column name");
-        } else if (arg == "--rel-floor") {
-            const std::string v = take_value();
-            double x = 0.0;
-            const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
-            if (ec != std::errc() || end != v.data() + v.size() || !(x >= 0.0) || !std::isfinite(x))
-                throw UsageError("--rel-floor: expected a finite number >= 0, got '" + v + "'");
-            p.options.rel_floor = x;
-        } else if (arg == "--only-tolerated") {
-            no_value();
+        } else if (read_compare_option(r, p.options)) {
+        } else if (r.arg() == "--only-tolerated") {
+            r.no_value();
             p.only_tolerated = true;
-        } else if (arg == "--strict") {
-            no_value();
+        } else if (r.arg() == "--strict") {
+            r.no_value();
             p.strict = true;
-        } else if (arg.size() > 1 && arg[0] == '-') {
-            throw UsageError("unknown option '" + args[i] + "'");
+        } else if (r.is_option()) {
+            throw UsageError("unknown option '" + r.given() + "'");
         } else {
-            p.files.push_back(arg);
+            p.files.push_back(r.arg());
         }
     }
     if (p.files.size() != 2)

@@ -2,10 +2,12 @@
 // standalone SVG, or as PNG through rsvg-convert (Debian package librsvg2-bin), e.g. for README images.
 #include "commands.h"
 
+#include "cli_args.h"
+
 #include "io/csv_read.h"
 #include "report/column_label.h"
 #include "report/html_report.h"
-#include "report/output_file.h"
+#include "io/output_file.h"
 #include "report/rfc4180.h"
 #include "report/summary_csv.h"
 #include "report/summary_report.h"
@@ -25,9 +27,7 @@ extern char** environ;
 
 namespace {
 
-struct UsageError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
+using kestrel::UsageError;
 
 constexpr const char* usage_text =
     "usage: kestrel plot FILE.csv [REF.csv ...] --y COL[,COL...] [--x COL] -o OUT.svg|OUT.png [--title TEXT]\n"
@@ -80,35 +80,22 @@ int command_plot(const std::vector<std::string>& args)
     std::vector<std::string> files, ys;
     std::string x, out, title;
     try {
-        for (std::size_t i = 0; i < args.size(); ++i) {
-            std::string arg = args[i], value;
-            bool has_value = false;
-            if (arg.rfind("--", 0) == 0)
-                if (const std::size_t eq = arg.find('='); eq != std::string::npos) {
-                    value = arg.substr(eq + 1);
-                    arg.resize(eq);
-                    has_value = true;
-                }
-            const auto take = [&]() -> std::string {
-                if (has_value)
-                    return value;
-                if (i + 1 >= args.size())
-                    throw UsageError(arg + " needs a value");
-                return args[++i];
-            };
+        kestrel::ArgReader r(args);
+        while (r.next()) {
+            const std::string& arg = r.arg();
             if (arg == "--help" || arg == "-h") {
                 std::cout << usage_text;
                 return 0;
             } else if (arg == "--y") {
-                ys = kestrel::split_list(take());
+                ys = kestrel::split_list(r.value());
             } else if (arg == "--x") {
-                x = take();
+                x = r.value();
             } else if (arg == "-o" || arg == "--out") {
-                out = take();
+                out = r.value();
             } else if (arg == "--title") {
-                title = take();
-            } else if (arg.size() > 1 && arg[0] == '-') {
-                throw UsageError("unknown option '" + args[i] + "'");
+                title = r.value();
+            } else if (r.is_option()) {
+                throw UsageError("unknown option '" + r.given() + "'");
             } else {
                 files.push_back(arg);
             }

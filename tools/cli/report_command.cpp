@@ -2,31 +2,25 @@
 // references, or of a batch summary (engine/report/, schemas/report.md).
 #include "commands.h"
 
+#include "cli_args.h"
+
 #include "io/compare.h"
 #include "io/csv_read.h"
 #include "io/tolerance.h"
 #include "report/column_label.h"
 #include "report/html_report.h"
-#include "report/output_file.h"
+#include "io/output_file.h"
 #include "report/rfc4180.h"
 #include "report/summary_csv.h"
 #include "report/summary_report.h"
 
-#include <charconv>
-#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
 
 namespace {
 
-struct UsageError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
-// A file an option names that cannot be read (a tolerance file): exit 1, as for the CSV files.
-struct FileError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
+using kestrel::UsageError;
 
 constexpr const char* usage_text =
     "usage: kestrel report RUN.csv [REF.csv ...] -o REPORT.html [options]\n"
@@ -65,72 +59,29 @@ struct Args {
 Args parse(const std::vector<std::string>& args)
 {
     Args a;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        std::string arg = args[i], value;
-        bool has_value = false;
-        if (arg.rfind("--", 0) == 0)
-            if (const std::size_t eq = arg.find('='); eq != std::string::npos) {
-                value = arg.substr(eq + 1);
-                arg.resize(eq);
-                has_value = true;
-            }
-        const auto take = [&]() -> std::string {
-            if (has_value)
-                return value;
-            if (i + 1 >= args.size())
-                throw UsageError(arg + " needs a value");
-            return args[++i];
-        };
+    kestrel::ArgReader r(args);
+    while (r.next()) {
+        const std::string& arg = r.arg();
         if (arg == "--help" || arg == "-h") {
             a.help = true;
             return a;
         } else if (arg == "-o" || arg == "--out") {
-            a.out = take();
+            a.out = r.value();
         } else if (arg == "--signals") {
-            a.report.signals = kestrel::split_list(take());
+            a.report.signals = kestrel::split_list(r.value());
             if (a.report.signals.empty())
                 throw UsageError("--signals needs at least one column");
-        } else if (arg == "--abs" || arg == "--rel") {
-            const std::string v = take();
-            try {
-                a.report.compare.rules.push_back(kestrel::parse_tolerance_option(arg, v));
-            } catch (const std::runtime_error& e) {
-                throw UsageError(e.what());
-            }
-        } else if (arg == "--angle") {
-            kestrel::ToleranceRule rule;
-            rule.patterns.push_back(take());
-            rule.angle = true;
-            rule.origin = "--angle " + rule.patterns.back();
-            a.report.compare.rules.push_back(std::move(rule));
-        } else if (arg == "--tolerances") {
-            try {
-                for (auto& rule : kestrel::read_tolerance_file(take()))
-                    a.report.compare.rules.push_back(std::move(rule));
-            } catch (const std::runtime_error& e) {
-                throw FileError(e.what());
-            }
-        } else if (arg == "--rel-floor") {
-            const std::string v = take();
-            double x = 0.0;
-            const auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
-            if (ec != std::errc() || end != v.data() + v.size() || !(x >= 0.0) || !std::isfinite(x))
-                throw UsageError("--rel-floor: expected a finite number >= 0, got '" + v + "'");
-            a.report.compare.rel_floor = x;
-        } else if (arg == "--time") {
-            a.report.compare.time_column = take();
-            if (a.report.compare.time_column.empty())
-                throw UsageError("--time needs a column name");
+        } else if (kestrel::read_compare_option(r, a.report.compare)) {
         } else if (arg == "--title") {
-            a.report.title = a.summary.title = take();
+            a.report.title = a.summary.title = r.value();
         } else if (arg == "--x") {
-            a.summary.x = take();
+            a.summary.x = r.value();
             a.summary_options = true;
         } else if (arg == "--y") {
-            a.summary.y = kestrel::split_list(take());
+            a.summary.y = kestrel::split_list(r.value());
             a.summary_options = true;
-        } else if (arg.size() > 1 && arg[0] == '-') {
-            throw UsageError("unknown option '" + args[i] + "'");
+        } else if (r.is_option()) {
+            throw UsageError("unknown option '" + r.given() + "'");
         } else {
             a.files.push_back(arg);
         }
@@ -164,7 +115,7 @@ int command_report(const std::vector<std::string>& args)
     } catch (const UsageError& e) {
         std::cerr << "kestrel report: error: " << e.what() << "\n(kestrel report --help describes the options)\n";
         return 2;
-    } catch (const FileError& e) {
+    } catch (const kestrel::OptionFileError& e) {
         std::cerr << e.what() << "\n";
         return 1;
     }
