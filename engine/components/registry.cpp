@@ -1,5 +1,7 @@
 #include "components/registry.h"
 
+#include "xml/diagnostics.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -19,8 +21,9 @@ SignalId BuildContext::read_signal(const XmlNode& where, const std::string& name
 {
     const auto id = signals_.find(name);
     if (!id)
-        where.fail(unknown_signal_message(signals_, name) +
-                   "; a component reads only signals declared above it (core signals, <inputs>, earlier components)");
+        fail_unknown_name(where, name,
+                          unknown_signal_message(signals_, name) + "; a component reads only signals declared above "
+                                                                   "it (core signals, <inputs>, earlier components)");
     if (!signals_.info(*id).component_readable)
         where.fail("signal '" + name + "' is computed from what the components return, so a component would read"
                    " the previous evaluation's value");
@@ -91,8 +94,10 @@ void BuildContext::attach_shaft(const XmlNode& where, const std::string& shaft, 
     std::string known;
     for (const Shaft& s : shafts_)
         known += (known.empty() ? "" : ", ") + s.name;
-    where.fail("no shaft named '" + shaft + "' is declared above this component" +
-               (known.empty() ? std::string("; declare it with <shaft name=\"" + shaft + "\">") : "; shafts: " + known));
+    fail_unknown_name(where, shaft,
+                      "no shaft named '" + shaft + "' is declared above this component" +
+                          (known.empty() ? std::string("; declare it with <shaft name=\"" + shaft + "\">")
+                                         : "; shafts: " + known));
 }
 
 void Registry::add(const std::string& element, ComponentFactory factory, std::string summary)

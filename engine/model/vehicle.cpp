@@ -1,6 +1,7 @@
 #include "model/vehicle.h"
 
 #include "signals/core_signals.h"
+#include "xml/diagnostics.h"
 
 namespace kestrel {
 
@@ -11,9 +12,9 @@ struct VehicleLoader {
 
 namespace {
 
-void read_inputs(const XmlNode& node, SignalCatalog& signals)
+void read_inputs(const XmlNode& node, SignalCatalog& signals, Diagnostics* diag)
 {
-    for (const auto& s : node.children("signal")) {
+    for (const auto& s : node.children("signal")) recover_element(diag, s, [&] {
         const std::string name = s.required_attribute("name");
         if (name.find('/') == std::string::npos)
             s.fail("input '" + name + "' needs a group, as in 'controls/" + name + "'");
@@ -30,7 +31,7 @@ void read_inputs(const XmlNode& node, SignalCatalog& signals)
         } catch (const std::invalid_argument& e) {
             s.fail(e.what());
         }
-    }
+    });
 }
 
 // Which components run in RK4 stages 2-4 and what they read there. A component reads only signals
@@ -69,13 +70,15 @@ std::size_t component_state_index(const Vehicle& vehicle, const XmlNode& where, 
     std::string known;
     for (const auto& s : states)
         known += (known.empty() ? "" : ", ") + s.name;
-    where.fail("the aircraft has no state '" + name + "'" +
-               (known.empty() ? std::string("; it has no component states") : "; its states: " + known));
+    fail_unknown_name(where, name, "the aircraft has no state '" + name + "'" +
+                                       (known.empty() ? std::string("; it has no component states")
+                                                      : "; its states: " + known));
 }
 
-// The aircraft in `doc`, whose file is `path` (Vehicle::file, and the name when it has none).
+// The aircraft in `doc`, whose file is `path` (Vehicle::file, and the name when it has none). With
+// `diag`, each top-level element and each component is read on its own (xml/diagnostics.h).
 static std::shared_ptr<const Vehicle> load_document(XmlDocument& doc, const std::filesystem::path& path,
-                                                    const Registry& registry)
+                                                    const Registry& registry, Diagnostics* diag)
 {
     XmlNode root = doc.root("aircraft");
     auto vehicle = std::make_shared<Vehicle>();
@@ -83,13 +86,18 @@ static std::shared_ptr<const Vehicle> load_document(XmlDocument& doc, const std:
     vehicle->name = root.attribute("name").value_or(path.stem().string());
     vehicle->core = declare_core_signals(vehicle->signals);
 
-    if (auto d = root.child("description"))
-        d->accept_subtree();
-    vehicle->mass = read_mass_properties(root.required_child("mass"));
-    if (auto inputs = root.child("inputs"))
-        read_inputs(*inputs, vehicle->signals);
+    recover_child(diag, root, "description", [&] {
+        if (auto d = root.child("description"))
+            d->accept_subtree();
+    });
+    recover_child(diag, root, "mass", [&] { vehicle->mass = read_mass_properties(root.required_child("mass")); });
+    recover_child(diag, root, "inputs", [&] {
+        if (auto inputs = root.child("inputs"))
+            read_inputs(*inputs, vehicle->signals, diag);
+    });
 
-    const auto components = root.child("components");
+    std::optional<XmlNode> components;
+    bool all_built = recover_child(diag, root, "components", [&] { components = root.child("components"); });
     BuildContext ctx(vehicle->signals, vehicle->mass);
     std::vector<std::pair<std::size_t, std::size_t>> component_reads; // each one's range of ctx.reads()
     std::vector<XmlNode> shaft_nodes; // where each shaft was declared
@@ -99,7 +107,7 @@ static std::shared_ptr<const Vehicle> load_document(XmlDocument& doc, const std:
         if (vehicle->signals.info(id).access == SignalAccess::input)
             VehicleLoader::mark_step_constant(ctx, id, true);
     if (components) {
-        for (const auto& node : components->all_children()) {
+        for (const auto& node : components->all_children()) all_built &= recover_element(diag, node, [&] {
             const std::string kind(node.name());
             const auto* factory = registry.find(kind);
             if (!factory) {
@@ -144,9 +152,12 @@ static std::shared_ptr<const Vehicle> load_document(XmlDocument& doc, const std:
             vehicle->components.push_back(std::move(component));
             vehicle->layout.push_back(at);
             shaft_nodes.insert(shaft_nodes.end(), at.shaft_count, node);
-        }
+        });
     }
-    for (std::size_t k = 0; k < ctx.shafts().size(); ++k) {
+    // Checks over all the components: with one left out, a shaft may turn nothing only because its engine failed.
+    if (!all_built && !ctx.shafts().empty())
+        diag->skip();
+    for (std::size_t k = 0; k < ctx.shafts().size() && all_built; ++k) {
         const auto& shaft = ctx.shafts()[k];
         if (shaft.links.empty())
             shaft_nodes[k].fail("shaft '" + shaft.name + "' turns nothing: attach an engine, propeller or rotor to it "
@@ -155,8 +166,10 @@ static std::shared_ptr<const Vehicle> load_document(XmlDocument& doc, const std:
             shaft_nodes[k].fail("shaft '" + shaft.name + "' has no inertia: give an <inertia> to it or to a "
                                 "component on it");
     }
-    if (auto limits = root.child("limits"))
-        vehicle->limits = read_limits(*limits);
+    recover_child(diag, root, "limits", [&] {
+        if (auto limits = root.child("limits"))
+            vehicle->limits = read_limits(*limits);
+    });
     vehicle->component_state_info = ctx.states();
     vehicle->component_states = ctx.state_count();
     vehicle->component_hints = ctx.hint_count();
@@ -180,21 +193,48 @@ static std::shared_ptr<const Vehicle> load_document(XmlDocument& doc, const std:
             vehicle->discrete_components.push_back(i);
         vehicle->variable_mass = vehicle->variable_mass || vehicle->components[i]->has_mass();
     }
-    doc.check_all_used();
+    if (diag)
+        doc.check_all_used(*diag);
+    else
+        doc.check_all_used();
     return vehicle;
 }
 
 std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, const Registry& registry)
 {
     XmlDocument doc(path);
-    return load_document(doc, path, registry);
+    return load_document(doc, path, registry, nullptr);
 }
 
 std::shared_ptr<const Vehicle> load_vehicle_text(const std::string& xml, const std::string& display_name,
                                                  const Registry& registry)
 {
     XmlDocument doc = XmlDocument::from_text(xml, display_name);
-    return load_document(doc, display_name, registry);
+    return load_document(doc, display_name, registry, nullptr);
+}
+
+std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, const Registry& registry,
+                                            Diagnostics& diagnostics)
+{
+    try {
+        XmlDocument doc(path);
+        return load_document(doc, path, registry, &diagnostics);
+    } catch (const LoadError& e) { // the file, its XML or its root: nothing more can be read
+        diagnostics.add(e);
+        return nullptr;
+    }
+}
+
+std::shared_ptr<const Vehicle> load_vehicle_text(const std::string& xml, const std::string& display_name,
+                                                 const Registry& registry, Diagnostics& diagnostics)
+{
+    try {
+        XmlDocument doc = XmlDocument::from_text(xml, display_name);
+        return load_document(doc, display_name, registry, &diagnostics);
+    } catch (const LoadError& e) {
+        diagnostics.add(e);
+        return nullptr;
+    }
 }
 
 std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path)

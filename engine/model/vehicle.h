@@ -90,4 +90,13 @@ std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path);
 std::shared_ptr<const Vehicle> load_vehicle_text(const std::string& xml, const std::string& display_name,
                                                  const Registry& registry);
 
+class Diagnostics;
+// The same, going on after an error (kestrel validate, xml/diagnostics.h): every error goes to
+// `diagnostics`, none is thrown. The vehicle holds what loaded, to resolve a script's names against and
+// never to fly; it is null when the file cannot be read as an aircraft at all.
+std::shared_ptr<const Vehicle> load_vehicle(const std::filesystem::path& path, const Registry& registry,
+                                            Diagnostics& diagnostics);
+std::shared_ptr<const Vehicle> load_vehicle_text(const std::string& xml, const std::string& display_name,
+                                                 const Registry& registry, Diagnostics& diagnostics);
+
 } // namespace kestrel

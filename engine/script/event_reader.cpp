@@ -1,6 +1,7 @@
 #include "script/event_reader.h"
 
 #include "script/trim_reader.h"
+#include "xml/diagnostics.h"
 
 #include <stdexcept>
 
@@ -16,7 +17,8 @@ ValueRef read_target(const XmlNode& a, const Vehicle& vehicle, const std::vector
     std::string why;
     const auto r = make_resolver(vehicle, variables)(name, why);
     if (!r)
-        a.fail(is_signal_name(name) ? why : "'" + name + "' is neither a signal (names have a '/') nor a script <variable>");
+        fail_unknown_name(a, name, is_signal_name(name) ? why : "'" + name + "' is neither a signal (names have a '/')"
+                                                                              " nor a script <variable>");
     if (r->kind == ValueRef::Kind::signal && vehicle.signals.info(r->index).access != SignalAccess::input)
         a.fail("signal '" + name + "' is computed by the engine and cannot be set; inputs are declared in the"
                                    " aircraft's <inputs>");
@@ -59,7 +61,7 @@ EventAction read_action(const XmlNode& a, const Vehicle& vehicle, const std::vec
             const std::string name = s.required_attribute("name");
             const auto id = vehicle.signals.find(name);
             if (!id)
-                s.fail(unknown_signal_message(vehicle.signals, name));
+                fail_unknown_name(s, name, unknown_signal_message(vehicle.signals, name));
             col.signal = *id;
             col.unit = s.attribute("unit") ? s.unit(vehicle.signals.info(*id).dim, nullptr)
                                            : Unit{1.0, 0.0, vehicle.signals.info(*id).dim};
@@ -82,10 +84,10 @@ EventAction read_action(const XmlNode& a, const Vehicle& vehicle, const std::vec
 
 } // namespace
 
-std::vector<VariableSpec> read_variables(const XmlNode& root, const Vehicle& vehicle)
+std::vector<VariableSpec> read_variables(const XmlNode& root, const Vehicle& vehicle, Diagnostics* diag)
 {
     std::vector<VariableSpec> vars;
-    for (const auto& v : root.children("variable")) {
+    for (const auto& v : root.children("variable")) recover_element(diag, v, [&] {
         VariableSpec spec;
         spec.name = v.required_attribute("name");
         if (spec.name.empty() || is_signal_name(spec.name) || spec.name == "and" || spec.name == "or" ||
@@ -104,7 +106,7 @@ std::vector<VariableSpec> read_variables(const XmlNode& root, const Vehicle& veh
             spec.initial =
                 v.attribute_quantity("value", spec.dim, unit_text.empty() ? nullptr : unit_text.c_str());
         vars.push_back(spec);
-    }
+    });
     (void)vehicle;
     return vars;
 }
@@ -135,9 +137,18 @@ NameResolver make_resolver(const Vehicle& vehicle, const std::vector<VariableSpe
 Condition read_condition(const XmlNode& node, const char* attr, const NameResolver& resolve)
 {
     const std::string text = node.required_attribute(attr);
+    std::string unknown; // the name that did not resolve, if that was the error
+    const NameResolver noting = [&](std::string_view name, std::string& why) {
+        auto r = resolve(name, why);
+        if (!r)
+            unknown = name;
+        return r;
+    };
     try {
-        return Condition::parse(text, resolve);
+        return Condition::parse(text, noting);
     } catch (const std::invalid_argument& e) {
+        if (!unknown.empty())
+            fail_unknown_name(node, unknown, e.what());
         node.fail(e.what());
     }
 }

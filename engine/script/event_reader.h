@@ -9,7 +9,9 @@
 
 namespace kestrel {
 
-std::vector<VariableSpec> read_variables(const XmlNode& root, const Vehicle& vehicle);
+class Diagnostics;
+// With `diag`, each <variable> is read on its own (xml/diagnostics.h); one that fails is left out.
+std::vector<VariableSpec> read_variables(const XmlNode& root, const Vehicle& vehicle, Diagnostics* diag = nullptr);
 
 // Resolves names in conditions: signals (names with a '/', and "time") and script variables.
 NameResolver make_resolver(const Vehicle& vehicle, const std::vector<VariableSpec>& variables);

@@ -89,4 +89,9 @@ class Registry;
 Scenario load_scenario(const std::filesystem::path& path, const Registry& registry);
 Scenario load_scenario(const std::filesystem::path& path);
 
+class Diagnostics;
+// The same, going on after an error (kestrel validate, xml/diagnostics.h): every error, the aircraft's
+// too, goes to `diagnostics` and none is thrown. What loaded is returned, to inspect and never to fly.
+Scenario load_scenario(const std::filesystem::path& path, const Registry& registry, Diagnostics& diagnostics);
+
 } // namespace kestrel

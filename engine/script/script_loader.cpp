@@ -3,6 +3,7 @@
 #include "script/event_reader.h"
 #include "script/trim_reader.h"
 #include "script/world_reader.h"
+#include "xml/diagnostics.h"
 
 #include <algorithm>
 #include <charconv>
@@ -96,7 +97,7 @@ SignalId resolve(const XmlNode& where, const Vehicle& vehicle, const std::string
 {
     const auto id = vehicle.signals.find(name);
     if (!id)
-        where.fail(unknown_signal_message(vehicle.signals, name));
+        fail_unknown_name(where, name, unknown_signal_message(vehicle.signals, name));
     return *id;
 }
 
@@ -166,108 +167,175 @@ OutputSpec read_output(const XmlNode& node, const Vehicle& vehicle, double step)
     return out;
 }
 
-} // namespace
+// An element that needs what failed to load (with a collector: the script's aircraft, its <run>) is
+// left out, a skipped check.
+bool left_out(bool available, Diagnostics* diag, const XmlNode& element)
+{
+    if (!available)
+        diag->skip(element);
+    return !available;
+}
 
-Scenario load_scenario(const std::filesystem::path& path, const Registry& registry)
+// With `diag`, each top-level element, <event>, <variable> and <output> is read on its own
+// (xml/diagnostics.h); without, the first error is thrown.
+Scenario read_script(const std::filesystem::path& path, const Registry& registry, Diagnostics* diag)
 {
     XmlDocument doc(path);
     XmlNode root = doc.root("script");
     Scenario s;
     s.file = path;
     s.name = root.attribute("name").value_or(path.stem().string());
-    if (auto d = root.child("description"))
-        d->accept_subtree();
+    recover_child(diag, root, "description", [&] {
+        if (auto d = root.child("description"))
+            d->accept_subtree();
+    });
 
-    const auto aircraft = root.required_child("aircraft");
-    // The error_code forms: a name the file system refuses (too long, say) is bad input, not a crash.
-    std::error_code ec;
-    const std::filesystem::path named = path.parent_path() / aircraft.required_attribute("file");
-    const std::filesystem::path aircraft_file = std::filesystem::weakly_canonical(named, ec);
-    if (ec)
-        aircraft.fail("cannot resolve the aircraft file '" + named.string().substr(0, 200) + "': " + ec.message());
-    if (!std::filesystem::exists(aircraft_file, ec))
-        aircraft.fail("aircraft file '" + aircraft_file.string() + "' does not exist (paths are relative to the script)");
-    if (!std::filesystem::is_regular_file(aircraft_file, ec))
-        aircraft.fail("aircraft file '" + aircraft_file.string() + "' is not a regular file");
-    s.notes.push_back("aircraft: " + aircraft_file.string());
-    s.vehicle = load_vehicle(aircraft_file, registry);
+    recover_child(diag, root, "aircraft", [&] {
+        const auto aircraft = root.required_child("aircraft");
+        // The error_code forms: a name the file system refuses (too long, say) is bad input, not a crash.
+        std::error_code ec;
+        const std::filesystem::path named = path.parent_path() / aircraft.required_attribute("file");
+        const std::filesystem::path aircraft_file = std::filesystem::weakly_canonical(named, ec);
+        if (ec)
+            aircraft.fail("cannot resolve the aircraft file '" + named.string().substr(0, 200) + "': " + ec.message());
+        if (!std::filesystem::exists(aircraft_file, ec))
+            aircraft.fail("aircraft file '" + aircraft_file.string() + "' does not exist (paths are relative to the script)");
+        if (!std::filesystem::is_regular_file(aircraft_file, ec))
+            aircraft.fail("aircraft file '" + aircraft_file.string() + "' is not a regular file");
+        s.notes.push_back("aircraft: " + aircraft_file.string());
+        Diagnostics nested; // the aircraft's own errors, listed at this element
+        s.vehicle = diag ? load_vehicle(aircraft_file, registry, nested) : load_vehicle(aircraft_file, registry);
+        if (diag)
+            diag->merge(nested, aircraft.line());
+    });
 
-    s.environment.planet = read_planet(root.child("planet"));
-    s.environment.atmosphere = read_atmosphere(root.child("atmosphere"));
-    s.environment.wind = read_wind(root.child("wind"));
-    const auto initial = root.required_child("initial");
-    s.initial = read_initial(initial);
-    read_state_values(initial, *s.vehicle, s.initial);
-    if (auto t = root.child("trim"))
-        s.trim = read_trim(*t, *s.vehicle);
-    if (auto r = root.child("random")) {
-        const std::string text = r->required_attribute("seed");
-        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), s.random_seed);
-        if (ec != std::errc() || end != text.data() + text.size() || s.random_seed >= (1ull << 53))
-            r->fail("attribute 'seed' = '" + text + "' must be a whole number from 0 to 2^53");
-    }
-    if (auto ground = root.child("ground")) {
-        if (ground->attribute("elevation"))
-            s.environment.ground.elevation = ground->attribute_quantity("elevation", dim::length);
-        if (ground->attribute("slope")) {
-            s.environment.ground.slope = ground->attribute_quantity("slope", dim::angle);
-            if (!(std::abs(s.environment.ground.slope) < 0.5))
-                ground->fail("slope must be below about 28° (0.5 rad)");
+    recover_child(diag, root, "planet", [&] { s.environment.planet = read_planet(root.child("planet")); });
+    recover_child(diag, root, "atmosphere", [&] { s.environment.atmosphere = read_atmosphere(root.child("atmosphere")); });
+    recover_child(diag, root, "wind", [&] { s.environment.wind = read_wind(root.child("wind")); });
+    recover_child(diag, root, "initial", [&] {
+        const auto initial = root.required_child("initial");
+        s.initial = read_initial(initial);
+        if (s.vehicle)
+            read_state_values(initial, *s.vehicle, s.initial);
+        else
+            for (const auto& st : initial.children("state"))
+                diag->skip(st);
+    });
+    recover_child(diag, root, "trim", [&] {
+        if (auto t = root.child("trim"); t && !left_out(s.vehicle != nullptr, diag, *t))
+            s.trim = read_trim(*t, *s.vehicle);
+    });
+    recover_child(diag, root, "random", [&] {
+        if (auto r = root.child("random")) {
+            const std::string text = r->required_attribute("seed");
+            const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), s.random_seed);
+            if (ec != std::errc() || end != text.data() + text.size() || s.random_seed >= (1ull << 53))
+                r->fail("attribute 'seed' = '" + text + "' must be a whole number from 0 to 2^53");
         }
-        if (ground->attribute("downhill"))
-            s.environment.ground.downhill = ground->attribute_quantity("downhill", dim::angle);
-        if (const auto surface = ground->attribute("surface")) {
-            const Surface* found = find_surface(*surface);
-            if (!found) {
-                std::string known;
-                for (const auto& k : known_surfaces())
-                    known += (known.empty() ? "" : ", ") + k.name;
-                ground->fail("unknown surface '" + *surface + "'; known surfaces: " + known);
+    });
+    recover_child(diag, root, "ground", [&] {
+        if (auto ground = root.child("ground")) {
+            if (ground->attribute("elevation"))
+                s.environment.ground.elevation = ground->attribute_quantity("elevation", dim::length);
+            if (ground->attribute("slope")) {
+                s.environment.ground.slope = ground->attribute_quantity("slope", dim::angle);
+                if (!(std::abs(s.environment.ground.slope) < 0.5))
+                    ground->fail("slope must be below about 28° (0.5 rad)");
             }
-            s.environment.ground.surface = *found;
+            if (ground->attribute("downhill"))
+                s.environment.ground.downhill = ground->attribute_quantity("downhill", dim::angle);
+            if (const auto surface = ground->attribute("surface")) {
+                const Surface* found = find_surface(*surface);
+                if (!found) {
+                    std::string known;
+                    for (const auto& k : known_surfaces())
+                        known += (known.empty() ? "" : ", ") + k.name;
+                    ground->fail("unknown surface '" + *surface + "'; known surfaces: " + known);
+                }
+                s.environment.ground.surface = *found;
+            }
         }
-    }
+    });
 
-    const auto run = root.required_child("run");
-    s.step = run.attribute_quantity("step", dim::time);
-    if (!(s.step > 0.0))
-        run.fail("step must be positive, got " + run.required_attribute("step"));
-    s.start_time = run.attribute("start") ? run.attribute_quantity("start", dim::time) : 0.0;
-    const double end = run.attribute_quantity("end", dim::time);
-    if (!(end > s.start_time))
-        run.fail("end (" + run.required_attribute("end") + ") must come after the start");
-    s.step_count = whole_steps(run, "the run from start to end", end - s.start_time, s.step);
-    if (s.step > s.vehicle->max_step)
-        s.notes.push_back(run.file() + ":" + std::to_string(run.line()) + ": warning: " + run.path() + ": the step, " +
-                          number(s.step) + " s, is above the largest stable step of this aircraft, " +
-                          number(s.vehicle->max_step) + " s (" + s.vehicle->max_step_reason +
-                          "): the flight may oscillate or diverge");
+    double end = 0.0;
+    const bool run_read = recover_child(diag, root, "run", [&] {
+        const auto run = root.required_child("run");
+        s.step = run.attribute_quantity("step", dim::time);
+        if (!(s.step > 0.0))
+            run.fail("step must be positive, got " + run.required_attribute("step"));
+        s.start_time = run.attribute("start") ? run.attribute_quantity("start", dim::time) : 0.0;
+        end = run.attribute_quantity("end", dim::time);
+        if (!(end > s.start_time))
+            run.fail("end (" + run.required_attribute("end") + ") must come after the start");
+        s.step_count = whole_steps(run, "the run from start to end", end - s.start_time, s.step);
+        if (s.vehicle && s.step > s.vehicle->max_step)
+            s.notes.push_back(run.file() + ":" + std::to_string(run.line()) + ": warning: " + run.path() + ": the step, " +
+                              number(s.step) + " s, is above the largest stable step of this aircraft, " +
+                              number(s.vehicle->max_step) + " s (" + s.vehicle->max_step_reason +
+                              "): the flight may oscillate or diverge");
+    });
 
-    s.variables = read_variables(root, *s.vehicle);
+    if (s.vehicle)
+        s.variables = read_variables(root, *s.vehicle, diag);
+    else
+        for (const auto& v : root.children("variable"))
+            diag->skip(v);
     for (const auto& e : root.children("event")) {
-        s.events.push_back(read_event(e, *s.vehicle, s.variables));
-        const auto& t = s.events.back().time;
-        if (t && (*t > end + 0.5 * s.step || *t < s.start_time - 0.5 * s.step))
-            e.fail("event time " + e.required_attribute("time") + " lies outside the run (" + number(s.start_time) +
-                   " s to " + number(end) + " s)");
+        if (!left_out(s.vehicle != nullptr, diag, e))
+            recover_element(diag, e, [&] {
+                s.events.push_back(read_event(e, *s.vehicle, s.variables));
+                const auto& t = s.events.back().time;
+                if (t && !run_read)
+                    diag->skip(); // its time against the run
+                else if (t && (*t > end + 0.5 * s.step || *t < s.start_time - 0.5 * s.step))
+                    e.fail("event time " + e.required_attribute("time") + " lies outside the run (" + number(s.start_time) +
+                           " s to " + number(end) + " s)");
+            });
     }
-    if (auto l = root.child("limits")) {
-        const std::string action = l->choice_attribute("action", {"end", "fail", "continue"}, "end");
-        s.on_limit = action == "end" ? LimitAction::end : action == "fail" ? LimitAction::fail : LimitAction::carry_on;
-        if (s.vehicle->limits.empty())
-            s.notes.push_back("note: the script sets <limits action=\"" + action + "\"> but the aircraft " +
-                              s.vehicle->file.string() + " has no <limits>");
-    }
-    if (auto e = root.child("end"))
-        s.end_when = read_condition(*e, "when", make_resolver(*s.vehicle, s.variables));
+    recover_child(diag, root, "limits", [&] {
+        if (auto l = root.child("limits")) {
+            const std::string action = l->choice_attribute("action", {"end", "fail", "continue"}, "end");
+            s.on_limit = action == "end" ? LimitAction::end : action == "fail" ? LimitAction::fail : LimitAction::carry_on;
+            if (s.vehicle && s.vehicle->limits.empty())
+                s.notes.push_back("note: the script sets <limits action=\"" + action + "\"> but the aircraft " +
+                                  s.vehicle->file.string() + " has no <limits>");
+        }
+    });
+    recover_child(diag, root, "end", [&] {
+        if (auto e = root.child("end"); e && !left_out(s.vehicle != nullptr, diag, *e))
+            s.end_when = read_condition(*e, "when", make_resolver(*s.vehicle, s.variables));
+    });
     for (const auto& o : root.children("output")) {
-        s.outputs.push_back(read_output(o, *s.vehicle, s.step));
-        for (std::size_t i = 0; i + 1 < s.outputs.size(); ++i)
-            if (s.outputs[i].file == s.outputs.back().file)
-                o.fail("two outputs write '" + s.outputs.back().file + "'");
+        if (!left_out(s.vehicle && run_read, diag, o))
+            recover_element(diag, o, [&] {
+                s.outputs.push_back(read_output(o, *s.vehicle, s.step));
+                for (std::size_t i = 0; i + 1 < s.outputs.size(); ++i)
+                    if (s.outputs[i].file == s.outputs.back().file)
+                        o.fail("two outputs write '" + s.outputs.back().file + "'");
+            });
     }
-    doc.check_all_used();
+    if (diag)
+        doc.check_all_used(*diag);
+    else
+        doc.check_all_used();
     return s;
+}
+
+} // namespace
+
+Scenario load_scenario(const std::filesystem::path& path, const Registry& registry)
+{
+    return read_script(path, registry, nullptr);
+}
+
+Scenario load_scenario(const std::filesystem::path& path, const Registry& registry, Diagnostics& diagnostics)
+{
+    try {
+        return read_script(path, registry, &diagnostics);
+    } catch (const LoadError& e) { // the file, its XML or its root: nothing more can be read
+        diagnostics.add(e);
+        return Scenario{};
+    }
 }
 
 Scenario load_scenario(const std::filesystem::path& path)

@@ -1,5 +1,7 @@
 #include "script/trim_reader.h"
 
+#include "xml/diagnostics.h"
+
 #include <cmath>
 #include <set>
 
@@ -11,7 +13,7 @@ SignalId input_signal(const XmlNode& node, const Vehicle& vehicle, const char* w
     const std::string name = node.required_attribute("signal");
     const auto id = vehicle.signals.find(name);
     if (!id)
-        node.fail(unknown_signal_message(vehicle.signals, name));
+        fail_unknown_name(node, name, unknown_signal_message(vehicle.signals, name));
     if (vehicle.signals.info(*id).access != SignalAccess::input)
         node.fail("signal '" + name + "' is computed by the engine; a trim " + what +
                   " must be an input declared in the aircraft's <inputs>");

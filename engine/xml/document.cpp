@@ -1,5 +1,7 @@
 #include "xml/document.h"
 
+#include "xml/diagnostics.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -134,10 +136,17 @@ XmlNode XmlDocument::root(const char* expected_root)
 void XmlDocument::check_all_used() const
 {
     if (const auto* el = doc_.RootElement())
-        check_element(el, "");
+        check_element(el, "", [](const LoadError& e) { throw e; });
 }
 
-void XmlDocument::check_element(const tinyxml2::XMLElement* el, const std::string& parent_path) const
+void XmlDocument::check_all_used(Diagnostics& diagnostics) const
+{
+    if (const auto* el = doc_.RootElement())
+        check_element(el, "", [&](const LoadError& e) { diagnostics.add(e); });
+}
+
+void XmlDocument::check_element(const tinyxml2::XMLElement* el, const std::string& parent_path,
+                                const std::function<void(const LoadError&)>& report) const
 {
     const std::string path = parent_path.empty() ? tag_of(el) : parent_path + "/" + tag_of(el);
     const auto it = seen_.find(el);
@@ -149,12 +158,13 @@ void XmlDocument::check_element(const tinyxml2::XMLElement* el, const std::strin
             if (pit != seen_.end() && !pit->second.asked_children.empty())
                 expected = "; expected one of " + join(pit->second.asked_children);
         }
-        throw LoadError(file_, el->GetLineNum(), parent_path.empty() ? tag_of(el) : parent_path,
-                        "unknown element <" + std::string(el->Name()) + ">" + expected);
+        report(LoadError(file_, el->GetLineNum(), parent_path.empty() ? tag_of(el) : parent_path,
+                         "unknown element <" + std::string(el->Name()) + ">" + expected));
+        return;
     }
     if (!it->second.text_read && el->GetText() && !trim(el->GetText()).empty())
-        throw LoadError(file_, el->GetLineNum(), path,
-                        "unexpected text '" + std::string(trim(el->GetText())) + "': this element takes no text");
+        report(LoadError(file_, el->GetLineNum(), path,
+                         "unexpected text '" + std::string(trim(el->GetText())) + "': this element takes no text"));
     for (const auto* attr = el->FirstAttribute(); attr; attr = attr->Next()) {
         if (!it->second.asked_attributes.count(attr->Name())) {
             std::string expected = it->second.asked_attributes.empty()
@@ -162,12 +172,12 @@ void XmlDocument::check_element(const tinyxml2::XMLElement* el, const std::strin
                                        : "; expected one of";
             for (const auto& a : it->second.asked_attributes)
                 expected += " " + a;
-            throw LoadError(file_, el->GetLineNum(), path, "unknown attribute '" + std::string(attr->Name()) + "'" +
-                                                               expected);
+            report(LoadError(file_, el->GetLineNum(), path,
+                             "unknown attribute '" + std::string(attr->Name()) + "'" + expected));
         }
     }
     for (const auto* c = el->FirstChildElement(); c; c = c->NextSiblingElement())
-        check_element(c, path);
+        check_element(c, path, report);
 }
 
 XmlNode::XmlNode(XmlDocument* doc, const tinyxml2::XMLElement* el, std::string path)

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -20,6 +21,7 @@
 
 namespace kestrel {
 
+class Diagnostics;
 class XmlNode;
 
 // Limits that keep a hostile or mistaken file from costing unbounded time or memory.
@@ -45,9 +47,13 @@ public:
 
     // Throws LoadError for the first element or attribute nobody asked for.
     void check_all_used() const;
+    // Records every one of them instead (an unknown element's own content is not checked).
+    void check_all_used(Diagnostics& diagnostics) const;
 
     const std::string& file() const { return file_; }
     const std::filesystem::path& path() const { return path_; }
+    // The name of the root element, whatever it is (kestrel validate tells the kinds of file by it).
+    std::string root_name() const { return doc_.RootElement() ? doc_.RootElement()->Name() : ""; }
 
 private:
     friend class XmlNode;
@@ -61,7 +67,8 @@ private:
         std::set<std::string, std::less<>> asked_children;
         std::set<std::string, std::less<>> asked_attributes;
     };
-    void check_element(const tinyxml2::XMLElement* el, const std::string& parent_path) const;
+    void check_element(const tinyxml2::XMLElement* el, const std::string& parent_path,
+                       const std::function<void(const LoadError&)>& report) const;
 
     std::filesystem::path path_;
     std::string file_;
@@ -79,6 +86,8 @@ public:
     const std::filesystem::path& document_path() const { return doc_->path(); }
     // "<aerodynamics name="body">/<drag>": what error messages call this element.
     const std::string& path() const { return path_; }
+    // The element itself, for a reader that walks what it holds (the claims of xml/diagnostics.h).
+    const tinyxml2::XMLElement* element() const { return el_; }
 
     [[noreturn]] void fail(const std::string& message) const;
 

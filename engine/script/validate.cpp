@@ -1,0 +1,55 @@
+#include "script/validate.h"
+
+#include "components/registry.h"
+#include "model/vehicle.h"
+#include "script/scenario.h"
+#include "xml/diagnostics.h"
+
+#include <algorithm>
+#include <iterator>
+
+namespace kestrel {
+namespace {
+
+struct FileKind {
+    const char* root;
+    void (*load)(const std::filesystem::path&, const Registry&, Diagnostics&);
+};
+
+// One line per kind of file: its root element and its loader.
+const FileKind file_kinds[] = {
+    {"aircraft", [](const std::filesystem::path& p, const Registry& r, Diagnostics& d) { load_vehicle(p, r, d); }},
+    {"script", [](const std::filesystem::path& p, const Registry& r, Diagnostics& d) { load_scenario(p, r, d); }},
+};
+
+} // namespace
+
+std::string known_file_kinds()
+{
+    std::string out;
+    for (std::size_t i = 0; i < std::size(file_kinds); ++i)
+        out += (i == 0 ? "<" : i + 1 == std::size(file_kinds) ? " or <" : ", <") + std::string(file_kinds[i].root) + ">";
+    return out;
+}
+
+Validation validate_file(const std::filesystem::path& path, const Registry& registry)
+{
+    Diagnostics diag;
+    try {
+        // Read once here for the errors of the file itself and its root; the loader reads it again.
+        XmlDocument doc(path);
+        const std::string root = doc.root_name();
+        if (root.empty())
+            throw LoadError(doc.file(), 1, "", "no root element; expected " + known_file_kinds());
+        const auto* kind = std::find_if(std::begin(file_kinds), std::end(file_kinds),
+                                        [&](const FileKind& k) { return root == k.root; });
+        if (kind == std::end(file_kinds))
+            doc.root(root.c_str()).fail("root element must be " + known_file_kinds());
+        kind->load(path, registry, diag);
+    } catch (const LoadError& e) {
+        diag.add(e);
+    }
+    return {diag.in_file_order(), diag.skipped()};
+}
+
+} // namespace kestrel
