@@ -10,3 +10,4 @@ int command_run(const std::vector<std::string>& args);
 int command_signals(const std::vector<std::string>& args);
 int command_compare(const std::vector<std::string>& args);
 int command_trim(const std::vector<std::string>& args);
+int command_validate(const std::vector<std::string>& args);
