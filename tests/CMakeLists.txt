@@ -91,3 +91,11 @@ endforeach()
 add_test(NAME "engine/README.md shows the drag chute's registration line as builtin.cpp has it"
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/page_shows.sh --line ${CMAKE_SOURCE_DIR}/engine/README.md
                  "engine/components/builtin.cpp line" ${CMAKE_SOURCE_DIR}/engine/components/builtin.cpp)
+
+# kestrel validate: the bundled files are valid; a bad one gives its located error, a verdict and exit 1.
+add_test(NAME "kestrel validate passes every bundled aircraft and script"
+         COMMAND bash -c "\"$<TARGET_FILE:kestrel>\" validate \"${CMAKE_SOURCE_DIR}\"/aircraft/*/*.xml \"${CMAKE_SOURCE_DIR}\"/scripts/*/*.xml")
+add_test(NAME "kestrel validate on a bad aircraft shows the located error and exits 1"
+         COMMAND bash -c "f=\"${CMAKE_SOURCE_DIR}/tests/bad_input/unknown_component\"; out=$(\"$<TARGET_FILE:kestrel>\" validate \"$f/aircraft.xml\" \"$f/script.xml\"); rc=$?; printf '%s\\n' \"$out\"; test $rc -eq 1 && grep -qF \"$f/aircraft.xml:46: error: <aircraft name=\\\"bad-input baseline\\\">/<components>/<engine name=\\\"piston\\\">: unknown component <engine>\" <<<\"$out\" && grep -qx \"$f/script.xml: 1 error\" <<<\"$out\"")
+add_test(NAME "kestrel validate with no file is a usage error"
+         COMMAND bash -c "\"$<TARGET_FILE:kestrel>\" validate; test $? -eq 2")
