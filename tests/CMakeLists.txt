@@ -96,6 +96,7 @@ add_test(NAME "engine/README.md shows the drag chute's registration line as buil
 add_test(NAME "kestrel validate passes every bundled aircraft and script"
          COMMAND bash -c "\"$<TARGET_FILE:kestrel>\" validate \"${CMAKE_SOURCE_DIR}\"/aircraft/*/*.xml \"${CMAKE_SOURCE_DIR}\"/scripts/*/*.xml")
 add_test(NAME "kestrel validate on a bad aircraft shows the located error and exits 1"
-         COMMAND bash -c "f=\"${CMAKE_SOURCE_DIR}/tests/bad_input/unknown_component\"; out=$(\"$<TARGET_FILE:kestrel>\" validate \"$f/aircraft.xml\" \"$f/script.xml\"); rc=$?; printf '%s\\n' \"$out\"; test $rc -eq 1 && grep -qF \"$f/aircraft.xml:46: error: <aircraft name=\\\"bad-input baseline\\\">/<components>/<engine name=\\\"piston\\\">: unknown component <engine>\" <<<\"$out\" && grep -qx \"$f/script.xml: 1 error\" <<<\"$out\"")
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/validate_bad_file.sh $<TARGET_FILE:kestrel>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/unknown_component)
 add_test(NAME "kestrel validate with no file is a usage error"
          COMMAND bash -c "\"$<TARGET_FILE:kestrel>\" validate; test $? -eq 2")

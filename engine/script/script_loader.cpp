@@ -210,7 +210,8 @@ Scenario read_script(const std::filesystem::path& path, const Registry& registry
     });
 
     recover_child(diag, root, "planet", [&] { s.environment.planet = read_planet(root.child("planet")); });
-    recover_child(diag, root, "atmosphere", [&] { s.environment.atmosphere = read_atmosphere(root.child("atmosphere")); });
+    recover_child(diag, root, "atmosphere",
+                  [&] { s.environment.atmosphere = read_atmosphere(root.child("atmosphere")); });
     recover_child(diag, root, "wind", [&] { s.environment.wind = read_wind(root.child("wind")); });
     recover_child(diag, root, "initial", [&] {
         const auto initial = root.required_child("initial");

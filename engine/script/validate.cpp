@@ -27,8 +27,9 @@ const FileKind file_kinds[] = {
 std::string known_file_kinds()
 {
     std::string out;
-    for (std::size_t i = 0; i < std::size(file_kinds); ++i)
-        out += (i == 0 ? "<" : i + 1 == std::size(file_kinds) ? " or <" : ", <") + std::string(file_kinds[i].root) + ">";
+    const std::size_t n = std::size(file_kinds);
+    for (std::size_t i = 0; i < n; ++i)
+        out += (i == 0 ? "<" : i + 1 == n ? " or <" : ", <") + std::string(file_kinds[i].root) + ">";
     return out;
 }
 

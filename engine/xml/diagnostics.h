@@ -3,11 +3,11 @@
 //
 // The rule (schemas/README.md, "Validating files"): an element whose reading fails is recorded and
 // left out (what it declared before the error stays declared), and its content is not checked for
-// unknown elements or attributes. It claims the names it would have declared: its `name` (its kind when unnamed), the `name` of every
-// element inside it, and every attribute value in it that is a signal name (has a '/'). A later error
-// that a name is unknown (a signal, a shaft, a component state) is withheld when a claimed name makes
-// up whole '/'-separated parts of it, and counted as a skipped check; so is every element or check not
-// made because what it depends on failed.
+// unknown elements or attributes. It claims the names it would have declared: its `name` (its kind
+// when unnamed), the `name` of every element inside it, and every attribute value in it that is a
+// signal name (has a '/'). A later error that a name is unknown (a signal, a shaft, a component state)
+// is withheld when a claimed name makes up whole '/'-separated parts of it, and counted as a skipped
+// check; so is every element or check not made because what it depends on failed.
 #pragma once
 
 #include "xml/document.h"

@@ -5,6 +5,7 @@
 #include "script/checkpoint.h"
 #include "script/scenario.h"
 #include "model/vehicle.h"
+#include "xml/diagnostics.h"
 #include "xml/error.h"
 
 #include <cstdint>
@@ -59,13 +60,28 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         std::ofstream out(path, std::ios::binary | std::ios::trunc);
         out.write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
     }
+    bool failed = false;
     try {
         if (script)
             (void)kestrel::load_scenario(path);
         else
             (void)kestrel::load_vehicle(path);
     } catch (const kestrel::LoadError&) {
-        // Expected for bad input.
+        failed = true; // expected for bad input
     }
+    // The loaders that go on after an error (kestrel validate) throw nothing, and find an error exactly
+    // when loading fails.
+    static const kestrel::Registry registry = [] {
+        kestrel::Registry r;
+        kestrel::register_builtin_components(r);
+        return r;
+    }();
+    kestrel::Diagnostics diagnostics;
+    if (script)
+        (void)kestrel::load_scenario(path, registry, diagnostics);
+    else
+        (void)kestrel::load_vehicle(path, registry, diagnostics);
+    if ((diagnostics.error_count() > 0) != failed)
+        std::abort();
     return 0;
 }

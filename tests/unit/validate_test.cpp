@@ -154,9 +154,10 @@ TEST_CASE("unknown elements and attributes anywhere are all reported", "[validat
 TEST_CASE("a script's bad event, bad output and bad aircraft are all reported", "[validate]")
 {
     const test::TempDir dir("validate");
-    const std::string aircraft = test::aircraft_xml({.inputs = R"(    <signal name="test/u"/>
+    const std::string aircraft =
+        test::aircraft_xml({.inputs = R"(    <signal name="test/u"/>
     <signal name="test/v" unit="furlong"/>)",
-                                                     .components = R"(    <gain name="a"><input>test/u</input><gain>two</gain></gain>)"});
+                            .components = R"(    <gain name="a"><input>test/u</input><gain>two</gain></gain>)"});
     const std::string script = script_xml(R"(  <event time="0.5 s"><set signal="test/u" value="3 m"/></event>
   <event time="0.6 s"><set signal="test/v" value="1"/></event>
   <output file="out.csv"><column signal="time"/><column signal="position/heigth"/></output>
