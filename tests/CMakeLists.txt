@@ -134,3 +134,11 @@ if(NOT KESTREL_SANITIZE)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/slurm_batch.sh $<TARGET_FILE:kestrel> ${CMAKE_SOURCE_DIR})
   set_tests_properties("${name}" PROPERTIES SKIP_REGULAR_EXPRESSION "KESTREL-SKIP" RESOURCE_LOCK slurm TIMEOUT 300)
 endif()
+# kestrel validate: the bundled files are valid; a bad one gives its located error, a verdict and exit 1.
+add_test(NAME "kestrel validate passes every bundled aircraft and script"
+         COMMAND bash -c "\"$<TARGET_FILE:kestrel>\" validate \"${CMAKE_SOURCE_DIR}\"/aircraft/*/*.xml \"${CMAKE_SOURCE_DIR}\"/scripts/*/*.xml")
+add_test(NAME "kestrel validate on a bad aircraft shows the located error and exits 1"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/validate_bad_file.sh $<TARGET_FILE:kestrel>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/unknown_component)
+add_test(NAME "kestrel validate with no file is a usage error"
+         COMMAND bash -c "\"$<TARGET_FILE:kestrel>\" validate; test $? -eq 2")

@@ -13,3 +13,4 @@ int command_trim(const std::vector<std::string>& args);
 int command_batch(const std::vector<std::string>& args);
 int command_report(const std::vector<std::string>& args);
 int command_plot(const std::vector<std::string>& args);
+int command_validate(const std::vector<std::string>& args);

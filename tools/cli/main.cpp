@@ -22,7 +22,8 @@ void usage(std::ostream& out)
            "  report RUN.csv [REF.csv ...] -o REPORT.html\n"
            "                               one HTML page: errors, verdict and plots (kestrel report --help)\n"
            "  plot FILE.csv [REF.csv ...] --y COL -o OUT.svg|OUT.png\n"
-           "                               one plot as SVG or PNG (kestrel plot --help)\n";
+           "                               one plot as SVG or PNG (kestrel plot --help)\n"
+           "  validate FILE...             load aircraft and scripts without flying, list every error\n";
 }
 
 } // namespace
@@ -51,6 +52,8 @@ int main(int argc, char** argv)
             return command_report(args);
         if (command == "plot")
             return command_plot(args);
+        if (command == "validate")
+            return command_validate(args);
     } catch (const std::exception& e) {
         // Every expected failure is reported by the commands; this is the last line of defence.
         std::cerr << "kestrel: error: " << e.what() << "\n";
