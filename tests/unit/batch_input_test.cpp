@@ -3,6 +3,7 @@
 #include "batch_rig.h"
 
 #include "batch/random.h"
+#include "check/validate.h"
 #include "xml/document.h"
 #include "xml/error.h"
 
@@ -176,4 +177,25 @@ TEST_CASE("a dispersion draws the same values on one thread, two threads and in 
     const std::string tail = one.summary.substr(one.summary.find("\n3,"));
     CHECK(shard.summary.substr(shard.summary.find('\n')) == tail);
     CHECK(one.vehicle_loads >= 6); // every flight its own mass
+}
+
+TEST_CASE("kestrel validate takes a batch file: its scripts' every error, then the checks before a flight",
+          "[batch][validate]")
+{
+    const Registry registry = builtin_registry();
+    BatchWorld w(sweep(R"(<parameter name="h" path="script/initial/heigth" values="1"/>)"));
+    auto v = validate_file(w.batch, registry);
+    REQUIRE(v.errors.size() == 1);
+    CHECK_THAT(v.errors[0].what(), Catch::Contains("batch.xml:3") && Catch::Contains("has no <heigth>"));
+
+    // A script with two errors: both, listed at the sweep that names it; the flight checks are skipped.
+    std::string bad = drop_script();
+    bad.replace(bad.find(R"(<run step="0.01 s")"), 18, R"(<run step="0.01 kg")");
+    bad.replace(bad.find(R"(<latitude unit="deg">)"), 21, R"(<latitude unit="kg">)");
+    w.dir.write("drop.xml", bad);
+    v = validate_file(w.batch, registry);
+    REQUIRE(v.errors.size() == 2);
+    CHECK_THAT(v.errors[0].what(), Catch::Contains("drop.xml") && Catch::Contains("<latitude>"));
+    CHECK_THAT(v.errors[1].what(), Catch::Contains("drop.xml") && Catch::Contains("<run>"));
+    CHECK(v.skipped >= 1);
 }

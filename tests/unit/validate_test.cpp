@@ -2,7 +2,7 @@
 // withholding those that follow from an earlier one (xml/diagnostics.h), and its first error is the
 // one the throwing loaders give.
 #include "script/scenario.h"
-#include "script/validate.h"
+#include "check/validate.h"
 #include "test_kit.h"
 #include "xml/diagnostics.h"
 

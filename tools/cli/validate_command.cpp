@@ -2,7 +2,7 @@
 #include "commands.h"
 
 #include "components/registry.h"
-#include "script/validate.h"
+#include "check/validate.h"
 
 #include <iostream>
 
@@ -14,7 +14,8 @@ void usage(std::ostream& out)
 {
     out << usage_line
         << "\n"
-           "Loads each FILE without flying it: an aircraft, or a script with the aircraft it names (the\n"
+           "Loads each FILE without flying it: an aircraft, a script with the aircraft it names, or a batch\n"
+           "with its scripts (the\n"
            "root element tells which: "
         << kestrel::known_file_kinds()
         << ").\n"

@@ -1,5 +1,6 @@
-#include "script/validate.h"
+#include "check/validate.h"
 
+#include "batch/batch_plan.h"
 #include "components/registry.h"
 #include "model/vehicle.h"
 #include "script/scenario.h"
@@ -7,6 +8,7 @@
 
 #include <algorithm>
 #include <iterator>
+#include <set>
 
 namespace kestrel {
 namespace {
@@ -17,9 +19,42 @@ struct FileKind {
 };
 
 // One line per kind of file: its root element and its loader.
+// A batch: its own file first (its first error: a batch is short), then each script it flies with every
+// error, listed at the group that names it; then, when all that is clean, the checks kestrel batch makes
+// before any flight (a path that names nothing, a value of the wrong dimension, a missing reference).
+void validate_batch(const std::filesystem::path& path, const Registry& registry, Diagnostics& diag)
+{
+    BatchSpec spec;
+    try {
+        spec = read_batch(path);
+    } catch (const LoadError& e) {
+        diag.add(e);
+        return;
+    }
+    std::set<std::filesystem::path> seen;
+    for (const auto& g : spec.groups) {
+        if (!seen.insert(g.script).second)
+            continue;
+        Diagnostics nested;
+        load_scenario(g.script, registry, nested);
+        diag.merge(nested, g.origin_line);
+    }
+    if (diag.error_count() > 0) {
+        diag.skip();
+        return;
+    }
+    try {
+        VehicleCache vehicles(registry, false);
+        check_batch(spec, registry, vehicles, {});
+    } catch (const LoadError& e) {
+        diag.add(e);
+    }
+}
+
 const FileKind file_kinds[] = {
     {"aircraft", [](const std::filesystem::path& p, const Registry& r, Diagnostics& d) { load_vehicle(p, r, d); }},
     {"script", [](const std::filesystem::path& p, const Registry& r, Diagnostics& d) { load_scenario(p, r, d); }},
+    {"batch", validate_batch},
 };
 
 } // namespace

@@ -18,11 +18,12 @@ struct Validation {
     std::size_t skipped = 0;       // checks not made, or errors withheld, because of earlier errors
 };
 
-// Loads `path` as the kind of file its root element names (an aircraft or a script, with the
-// aircraft it names) and collects its errors; an unknown root is one.
+// Loads `path` as the kind of file its root element names (an aircraft; a script, with the
+// aircraft it names; a batch, with its scripts and its pre-flight checks) and collects its errors; an
+// unknown root is one.
 Validation validate_file(const std::filesystem::path& path, const Registry& registry);
 
-// The root elements validate_file knows, for messages: "<aircraft> or <script>".
+// The root elements validate_file knows, for messages: "<aircraft>, <script> or <batch>".
 std::string known_file_kinds();
 
 } // namespace kestrel
