@@ -1,12 +1,15 @@
 // Writes CSV rows into a buffer with format_double (io/number_format.h): the shortest text that reads
 // back to the same double, as std::to_chars writes it at under half the cost, no locale, no
 // allocation per row. The file is written as NAME.partial.csv and renamed to NAME.csv only when the
-// run succeeds, so a failed run never leaves a file that looks complete.
+// run succeeds, so a failed run never leaves a file that looks complete. The partial file is created
+// afresh (never through a symbolic link, never one another process made meanwhile), and when a write
+// fails (a full disk, a file-size limit) it is cut back to its last whole row: what is on disk always
+// reads back as rows that were written.
 #pragma once
 
 #include "io/number_format.h"
 
-#include <cstdio>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -40,6 +43,7 @@ public:
     void end_row()
     {
         *pos_++ = '\n';
+        row_end_ = pos_;
         first_in_row_ = true;
         ++rows_;
     }
@@ -62,7 +66,10 @@ private:
     void close();
     void create(const std::filesystem::path& final_path);
 
-    std::FILE* file_ = nullptr;
+    int fd_ = -1;
+    std::uint64_t written_ = 0; // bytes in the file
+    std::uint64_t whole_ = 0;   // bytes in the file up to the end of its last whole row
+    char* row_end_ = nullptr;   // in the buffer: just past the last '\n' (null: none since the last flush)
     std::filesystem::path final_, partial_;
     std::vector<char> buffer_;
     char* pos_ = nullptr;

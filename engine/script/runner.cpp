@@ -2,6 +2,8 @@
 
 #include "script/checkpoint.h"
 #include "io/csv_writer.h"
+#include "io/output_lock.h"
+#include "script/run_outputs.h"
 
 #include <algorithm>
 #include <chrono>
@@ -267,6 +269,9 @@ RunResult run_scenario(const Scenario& s, Simulation& sim, const std::filesystem
 {
     RunResult result;
     const auto wall_start = std::chrono::steady_clock::now();
+    // Before anything is flown: the folder is this run's alone, and no output overwrites an input.
+    const OutputLock lock(out_dir);
+    check_outputs(s, out_dir);
     const Checkpoint* resume = options.resume;
     if (resume) {
         sim.restore(resume->sim);
@@ -276,19 +281,7 @@ RunResult run_scenario(const Scenario& s, Simulation& sim, const std::filesystem
         return result;
     }
 
-    std::vector<std::unique_ptr<CsvWriter>> writers;
-    for (std::size_t i = 0; i < s.outputs.size(); ++i) {
-        const OutputSpec& o = s.outputs[i];
-        writers.push_back(std::make_unique<CsvWriter>());
-        if (resume) {
-            writers.back()->open_with(out_dir / o.file, resume->run.outputs[i], resume->run.output_rows[i]);
-            continue;
-        }
-        std::vector<std::string> header;
-        for (const auto& c : o.columns)
-            header.push_back(c.header);
-        writers.back()->open(out_dir / o.file, header);
-    }
+    std::vector<std::unique_ptr<CsvWriter>> writers = open_outputs(s, out_dir, resume ? &resume->run : nullptr);
 
     // What the run reads after every step is kept current by the step itself.
     for (const OutputSpec& o : s.outputs)
@@ -315,62 +308,70 @@ RunResult run_scenario(const Scenario& s, Simulation& sim, const std::filesystem
     RunEnd end = RunEnd::failed;
     const bool has_limits = !sim.vehicle().limits.empty();
     bool limit_was_exceeded = resume && resume->run.limit_was_exceeded;
-    for (std::uint64_t n = resume ? resume->run.iteration : 0;; ++n) {
-        // A checkpoint is taken before anything happens at its step, so a resume repeats nothing.
-        if (!saved && due(*options.save_at, sim.time(), s.step)) {
-            save(s, sim, runner, n, limit_was_exceeded, writers, options.save_file, log);
-            result.checkpoint = options.save_file;
-            saved = true;
-        }
-        // The aircraft's <limits>, at the rise of an exceedance: a crash, an overspeed, an over-g.
-        bool limit_ends = false;
-        if (has_limits) {
-            const bool exceeded = sim.signal(sim.vehicle().core.limit_any) != 0.0;
-            if (exceeded && !limit_was_exceeded) {
-                const std::string what = sim.limit_message();
-                if (log)
-                    *log << "t = " << sim.time() << " s: limit exceeded: " << what << "\n";
-                if (result.limit.empty())
-                    result.limit = what;
-                if (s.on_limit == LimitAction::fail) {
-                    result.failure = "limit exceeded: " + what;
-                    break;
-                }
-                limit_ends = s.on_limit == LimitAction::end;
+    try {
+        for (std::uint64_t n = resume ? resume->run.iteration : 0;; ++n) {
+            // A checkpoint is taken before anything happens at its step, so a resume repeats nothing.
+            if (!saved && due(*options.save_at, sim.time(), s.step)) {
+                save(s, sim, runner, n, limit_was_exceeded, writers, options.save_file, log);
+                result.checkpoint = options.save_file;
+                saved = true;
             }
-            limit_was_exceeded = exceeded;
+            // The aircraft's <limits>, at the rise of an exceedance: a crash, an overspeed, an over-g.
+            bool limit_ends = false;
+            if (has_limits) {
+                const bool exceeded = sim.signal(sim.vehicle().core.limit_any) != 0.0;
+                if (exceeded && !limit_was_exceeded) {
+                    const std::string what = sim.limit_message();
+                    if (log)
+                        *log << "t = " << sim.time() << " s: limit exceeded: " << what << "\n";
+                    if (result.limit.empty())
+                        result.limit = what;
+                    if (s.on_limit == LimitAction::fail) {
+                        result.failure = "limit exceeded: " + what;
+                        break;
+                    }
+                    limit_ends = s.on_limit == LimitAction::end;
+                }
+                limit_was_exceeded = exceeded;
+            }
+            if (watch)
+                follow(*watch, sim);
+            const bool go_on = !limit_ends && runner.events();
+            if (!runner.failure().empty()) {
+                result.failure = runner.failure();
+                break;
+            }
+            const bool last = !go_on || n == s.step_count;
+            for (std::size_t i = 0; i < s.outputs.size(); ++i) {
+                const OutputSpec& o = s.outputs[i];
+                if (n % o.every_steps != 0 && !last)
+                    continue;
+                CsvWriter& w = *writers[i];
+                for (const auto& c : o.columns)
+                    w.value(from_si(sim.signal(c.signal), c.unit));
+                w.end_row();
+            }
+            if (last) {
+                end = limit_ends ? RunEnd::limit_ended : RunEnd::completed;
+                break;
+            }
+            if (options.interrupt && options.interrupt->load(std::memory_order_relaxed)) {
+                result.failure = "interrupted at t = " + std::to_string(sim.time()) + " s";
+                end = RunEnd::interrupted;
+                break;
+            }
+            if (!sim.step()) {
+                result.failure = sim.failure();
+                end = RunEnd::non_finite;
+                break;
+            }
+            if (options.progress && (n & 1023) == 0)
+                options.progress(sim.time(), s.end_time());
         }
-        if (watch)
-            follow(*watch, sim);
-        const bool go_on = !limit_ends && runner.events();
-        if (!runner.failure().empty()) {
-            result.failure = runner.failure();
-            break;
-        }
-        const bool last = !go_on || n == s.step_count;
-        for (std::size_t i = 0; i < s.outputs.size(); ++i) {
-            const OutputSpec& o = s.outputs[i];
-            if (n % o.every_steps != 0 && !last)
-                continue;
-            CsvWriter& w = *writers[i];
-            for (const auto& c : o.columns)
-                w.value(from_si(sim.signal(c.signal), c.unit));
-            w.end_row();
-        }
-        if (last) {
-            end = limit_ends ? RunEnd::limit_ended : RunEnd::completed;
-            break;
-        }
-        if (options.interrupt && options.interrupt->load(std::memory_order_relaxed)) {
-            result.failure = "interrupted at t = " + std::to_string(sim.time()) + " s";
-            end = RunEnd::interrupted;
-            break;
-        }
-        if (!sim.step()) {
-            result.failure = sim.failure();
-            end = RunEnd::non_finite;
-            break;
-        }
+    } catch (const std::runtime_error& e) {
+        // An output that cannot be written (a full disk): the others are kept as they are.
+        result.failure = e.what();
+        end = RunEnd::failed;
     }
     if (!saved && result.failure.empty())
         result.failure = "the run ended at t = " + std::to_string(sim.time()) + " s, before the checkpoint time " +

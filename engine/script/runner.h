@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <optional>
 #include <string>
@@ -30,6 +31,8 @@ struct RunOptions {
     // Set by another thread (a Ctrl-C handler) to stop the run at its next step, as interrupted.
     const std::atomic<bool>* interrupt = nullptr;
     RunWatch* watch = nullptr;
+    // Called every 1024 steps with the simulated time and the end time [s] (a progress line).
+    std::function<void(double time, double end_time)> progress;
 };
 
 // How a run ended.
