@@ -17,6 +17,8 @@ namespace {
 // More steps than this is a mistake in the script (a run of 1e12 steps takes days), and beyond 2^53
 // the step count would no longer be exact in a double.
 constexpr double max_steps = 1e12;
+// A step above this many times the vehicle's largest stable step (Vehicle::max_step) is refused.
+constexpr double step_limit_factor = 4.0;
 
 std::string number(double v)
 {
@@ -272,6 +274,13 @@ Scenario read_script(const std::filesystem::path& path, const Registry& registry
         if (!(end > s.start_time))
             run.fail("end (" + run.required_attribute("end") + ") must come after the start");
         s.step_count = whole_steps(run, "the run from start to end", end - s.start_time, s.step);
+        // Past a few times the stated bound RK4 diverges for certain: an error, not a flight that
+        // ends in a "crash" of numbers.
+        if (s.vehicle && s.step > step_limit_factor * s.vehicle->max_step)
+            run.fail("the step, " + number(s.step) + " s, is more than " + number(step_limit_factor) +
+                     " times the largest stable step of this aircraft, " + number(s.vehicle->max_step) + " s (" +
+                     s.vehicle->max_step_reason + "): the flight would diverge; take a step of at most " +
+                     number(s.vehicle->max_step) + " s");
         if (s.vehicle && s.step > s.vehicle->max_step)
             s.notes.push_back(run.file() + ":" + std::to_string(run.line()) + ": warning: " + run.path() + ": the step, " +
                               number(s.step) + " s, is above the largest stable step of this aircraft, " +
@@ -294,6 +303,13 @@ Scenario read_script(const std::filesystem::path& path, const Registry& registry
                 else if (t && (*t > end + 0.5 * s.step || *t < s.start_time - 0.5 * s.step))
                     e.fail("event time " + e.required_attribute("time") + " lies outside the run (" + number(s.start_time) +
                            " s to " + number(end) + " s)");
+                const EventSpec& ev = s.events.back();
+                const double earliest = (t ? *t : s.start_time) + ev.delay;
+                if (run_read && ev.delay > 0.0 && earliest > end + 0.5 * s.step)
+                    s.notes.push_back(e.file() + ":" + std::to_string(e.line()) + ": warning: " + e.path() +
+                                      ": its actions come " + number(ev.delay) + " s after its trigger, at t = " +
+                                      number(earliest) + " s at the earliest, after the run's end (" + number(end) +
+                                      " s): they never happen");
             });
     }
     recover_child(diag, root, "limits", [&] {
@@ -313,9 +329,15 @@ Scenario read_script(const std::filesystem::path& path, const Registry& registry
         if (!left_out(s.vehicle && run_read, diag, o))
             recover_element(diag, o, [&] {
                 s.outputs.push_back(read_output(o, *s.vehicle, s.step));
-                for (std::size_t i = 0; i + 1 < s.outputs.size(); ++i)
-                    if (s.outputs[i].file == s.outputs.back().file)
-                        o.fail("two outputs write '" + s.outputs.back().file + "'");
+                for (std::size_t i = 0; i + 1 < s.outputs.size(); ++i) {
+                    const std::string& a = s.outputs[i].file;
+                    const std::string& b = s.outputs.back().file;
+                    if (a == b)
+                        o.fail("two outputs write '" + b + "'");
+                    // A file cannot also be a folder: found here, not after the whole run.
+                    if (b.rfind(a + "/", 0) == 0 || a.rfind(b + "/", 0) == 0)
+                        o.fail("output '" + b + "' and output '" + a + "' clash: one would be a folder holding the other");
+                }
             });
     }
     if (diag)

@@ -50,7 +50,7 @@ kill -INT "$pid"
 status=0
 wait "$pid" || status=$?
 [ "$status" = 130 ] || { cat stopped.log; fail "interrupted batch exited $status, expected 130"; }
-grep -q "interrupted: the summary holds the" stopped.log || fail "no interrupt message"
+grep -q "interrupted by SIGINT: the summary holds the" stopped.log || fail "no interrupt message"
 rows=$(($(wc -l <stopped/summary.csv) - 1))
 [ "$rows" -lt 12 ] || fail "the interrupt came too late to test (all 12 flights finished)"
 if [ "$rows" -gt 0 ]; then

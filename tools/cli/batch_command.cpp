@@ -2,23 +2,20 @@
 // cores, one folder per flight and a summary CSV; kestrel batch merge joins the summaries of shards.
 #include "commands.h"
 
+#include "interrupt.h"
+
 #include "batch/summary.h"
 #include "components/registry.h"
 #include "io/output_file.h"
 #include "xml/error.h"
 
 #include <charconv>
-#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <map>
 #include <unistd.h>
 
 namespace {
-
-// Set by SIGINT and SIGTERM: every flight in progress stops at its next step and none starts.
-std::atomic<bool> interrupt_requested{false};
-extern "C" void on_interrupt(int) { interrupt_requested.store(true); }
 
 const char* usage_text =
     "usage: kestrel batch BATCH.xml [-j N] [--out DIR] [--shard K/N] [--quiet]\n"
@@ -30,7 +27,8 @@ const char* usage_text =
     "  --shard K/N   fly only the K-th of N slices of the flights (a cluster job array)\n"
     "  --quiet       no progress\n"
     "exit status: 0 every flight ok, 1 bad input, 2 bad usage, 3 a flight failed (see its row in the\n"
-    "summary), 130 interrupted (the summary holds the flights that finished)\n";
+    "summary), 128 + the signal for SIGINT (130), SIGTERM (143) or SIGHUP (129): the summary holds the\n"
+    "flights that finished\n";
 
 std::optional<std::uint64_t> whole(const std::string& text)
 {
@@ -201,12 +199,13 @@ int command_batch(const std::vector<std::string>& given)
     options.out = folder;
     ProgressLine progress(quiet);
     options.progress = [&](const kestrel::BatchProgress& p) { progress(p); };
-    options.interrupt = &interrupt_requested;
-    std::signal(SIGINT, on_interrupt);
-    std::signal(SIGTERM, on_interrupt);
+    // Ctrl-C, SIGTERM, SIGHUP: every flight in progress stops at its next step and none starts.
+    std::optional<kestrel::InterruptGuard> interrupt(std::in_place);
+    options.interrupt = interrupt->flag();
     const kestrel::BatchResult result = kestrel::run_batch(spec, registry, *vehicles, options);
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
+    const std::string signal_name = interrupt->signal_name();
+    const int interrupted_exit = interrupt->exit_code();
+    interrupt.reset();
 
     const std::filesystem::path summary = folder / "summary.csv";
     try {
@@ -237,8 +236,9 @@ int command_batch(const std::vector<std::string>& given)
                 static_cast<double>(finished) / wall, static_cast<double>(result.steps) / wall, result.vehicle_loads);
     std::printf("summary    %s\n", summary.string().c_str());
     if (result.interrupted) {
-        std::cerr << "kestrel batch: interrupted: the summary holds the " << finished << " flights that finished\n";
-        return 130;
+        std::cerr << "kestrel batch: interrupted by " << signal_name << ": the summary holds the " << finished
+                  << " flights that finished\n";
+        return interrupted_exit;
     }
     return by_status["ok"] == finished ? 0 : 3;
 }

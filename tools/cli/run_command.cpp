@@ -1,13 +1,19 @@
 // kestrel run: load a script, fly it, write its outputs and print a one-screen summary.
 #include "commands.h"
 
+#include "cli_args.h"
+#include "interrupt.h"
+
 #include "script/checkpoint.h"
 #include "components/registry.h"
 #include "script/runner.h"
 #include "xml/document.h"
 #include "xml/error.h"
 
+#include <unistd.h>
+
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -82,6 +88,47 @@ bool parse_set(const std::string& arg, kestrel::ScenarioEdits& edits)
     return true;
 }
 
+// On a terminal, a run longer than two seconds shows how far it has got, redrawn in place twice a second.
+class ProgressLine {
+public:
+    ProgressLine() : tty_(isatty(STDERR_FILENO) == 1), start_(std::chrono::steady_clock::now()) {}
+    void operator()(double t, double end)
+    {
+        if (!tty_)
+            return;
+        const auto now = std::chrono::steady_clock::now();
+        const double wall = std::chrono::duration<double>(now - start_).count();
+        if (wall < 2.0 || now - last_ < std::chrono::milliseconds(500))
+            return;
+        last_ = now;
+        shown_ = true;
+        const double rate = t > 0.0 ? wall / t : 0.0;
+        std::fprintf(stderr, "\rt = %.3f s of %.3f s (%.1f %%), %.0f s left\033[K", t, end,
+                     end > 0.0 ? 100.0 * t / end : 0.0, rate * (end - t));
+    }
+    void done()
+    {
+        if (shown_)
+            std::fputs("\r\033[K", stderr);
+    }
+
+private:
+    bool tty_, shown_ = false;
+    std::chrono::steady_clock::time_point start_, last_{};
+};
+
+const char* const run_usage =
+    "usage: kestrel run [SCRIPT] [--out DIR] [--set PATH=VALUE]... [--save-at T FILE] [--resume FILE]\n"
+    "  --out DIR         where the outputs go (default out/); another run writing there is refused\n"
+    "  --set PATH=VALUE  set a script or aircraft value first, as a batch sweep does: PATH as in\n"
+    "                    schemas/batch.md (script/initial/height, aircraft/mass/total), VALUE a\n"
+    "                    number with an optional unit (\"800 kg\")\n"
+    "  --save-at T FILE  write a checkpoint at simulated time T [s] and fly on\n"
+    "  --resume FILE     go on from a checkpoint (its script unless SCRIPT is given)\n"
+    "exit status: 0 flown, 1 bad input, 2 bad usage, 3 the run failed (outputs kept as\n"
+    "NAME.partial.csv), 4 the aircraft exceeded a <limits> entry and the flight ended there,\n"
+    "128 + the signal for SIGINT (130), SIGTERM (143) or SIGHUP (129): outputs kept whole as NAME.partial.csv\n";
+
 } // namespace
 
 int command_run(const std::vector<std::string>& args)
@@ -91,41 +138,39 @@ int command_run(const std::vector<std::string>& args)
     kestrel::RunOptions options;
     kestrel::ScenarioEdits edits;
     std::filesystem::path resume_file;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        if (args[i] == "--out" && i + 1 < args.size())
-            out_dir = args[++i];
-        else if (args[i] == "--save-at" && i + 2 < args.size()) {
-            options.save_at = seconds(args[i + 1]);
-            if (!options.save_at) {
-                std::cerr << "kestrel run: --save-at wants a time in seconds, not '" << args[i + 1] << "'\n";
-                return 2;
+    try {
+        kestrel::ArgReader r(args);
+        while (r.next()) {
+            const std::string& arg = r.arg();
+            if (arg == "--help" || arg == "-h") {
+                std::cout << run_usage;
+                return 0;
+            } else if (arg == "--out") {
+                out_dir = r.value();
+                if (out_dir.empty())
+                    throw kestrel::UsageError("--out needs a folder (\"\" would write into the current one; say --out .)");
+            } else if (arg == "--save-at") {
+                const std::string t = r.value();
+                options.save_at = seconds(t);
+                if (!options.save_at)
+                    throw kestrel::UsageError("--save-at wants a time in seconds, not '" + t + "'");
+                options.save_file = r.value();
+            } else if (arg == "--set") {
+                if (!parse_set(r.value(), edits))
+                    return 2;
+            } else if (arg == "--resume") {
+                resume_file = r.value();
+            } else if (r.is_option()) {
+                throw kestrel::UsageError("unknown option '" + r.given() + "'");
+            } else if (script.empty()) {
+                script = arg;
+            } else {
+                throw kestrel::UsageError("more than one script given");
             }
-            options.save_file = args[i + 2];
-            i += 2;
-        } else if (args[i] == "--set" && i + 1 < args.size()) {
-            if (!parse_set(args[++i], edits))
-                return 2;
-        } else if (args[i] == "--resume" && i + 1 < args.size())
-            resume_file = args[++i];
-        else if (args[i] == "--help") {
-            std::cout << "usage: kestrel run [SCRIPT] [--out DIR] [--set PATH=VALUE]... [--save-at T FILE] [--resume FILE]\n"
-                         "  --set PATH=VALUE  set a script or aircraft value first, as a batch sweep does: PATH as in\n"
-                         "                    schemas/batch.md (script/initial/height, aircraft/mass/total), VALUE a\n"
-                         "                    number with an optional unit (\"800 kg\")\n"
-                         "  --save-at T FILE  write a checkpoint at simulated time T [s] and fly on\n"
-                         "  --resume FILE     go on from a checkpoint (its script unless SCRIPT is given)\n"
-                         "exit status: 0 flown, 1 bad input, 2 bad usage, 3 the run failed (outputs kept as\n"
-                         "NAME.partial.csv), 4 the aircraft exceeded a <limits> entry and the flight ended there\n";
-            return 0;
-        } else if (!args[i].empty() && args[i][0] == '-') {
-            std::cerr << "kestrel run: unknown option '" << args[i] << "'\n";
-            return 2;
-        } else if (script.empty())
-            script = args[i];
-        else {
-            std::cerr << "kestrel run: more than one script given\n";
-            return 2;
         }
+    } catch (const kestrel::UsageError& e) {
+        std::cerr << "kestrel run: " << e.what() << " (kestrel run --help)\n";
+        return 2;
     }
     std::optional<kestrel::Scenario> scenario;
     std::optional<kestrel::Simulation> sim;
@@ -160,11 +205,26 @@ int command_run(const std::vector<std::string>& args)
     }
 
     kestrel::RunResult result;
-    try {
-        result = kestrel::run_scenario(*scenario, *sim, out_dir, &std::cerr, options);
-    } catch (const std::runtime_error& e) {
-        std::cerr << e.what() << "\n";
-        return 3;
+    {
+        const kestrel::InterruptGuard interrupt;
+        options.interrupt = interrupt.flag();
+        ProgressLine progress;
+        options.progress = [&](double t, double end) { progress(t, end); };
+        try {
+            result = kestrel::run_scenario(*scenario, *sim, out_dir, &std::cerr, options);
+        } catch (const std::runtime_error& e) {
+            std::cerr << e.what() << "\n";
+            return 3;
+        }
+        progress.done();
+        if (result.end == kestrel::RunEnd::interrupted) {
+            std::cerr << "kestrel run: interrupted by " << interrupt.signal_name() << " at t = " << sim->time()
+                      << " s; every row written is whole, the outputs are kept as:";
+            for (const auto& p : result.outputs)
+                std::cerr << " " << p.string();
+            std::cerr << "\n";
+            return interrupt.exit_code();
+        }
     }
     if (!result.ok) {
         std::cerr << scenario->file.string() << ": error: the run stopped at t = " << sim->time()
@@ -174,11 +234,16 @@ int command_run(const std::vector<std::string>& args)
         return 3;
     }
     summary(*scenario, *sim, result);
+    int code = 0;
     if (!result.limit.empty()) {
         const bool ended = scenario->on_limit == kestrel::LimitAction::end;
         std::printf("limit      %s%s\n", result.limit.c_str(), ended ? ": the flight ended there" : " (flown on)");
-        if (ended)
-            return 4;
+        code = ended ? 4 : 0;
     }
-    return 0;
+    // The summary is the run's report: one that could not be written (a full stdout) is a failure.
+    if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+        std::cerr << "kestrel run: error: cannot write the summary to standard output\n";
+        return 3;
+    }
+    return code;
 }
