@@ -142,3 +142,7 @@ add_test(NAME "kestrel validate on a bad aircraft shows the located error and ex
                  ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/unknown_component)
 add_test(NAME "kestrel validate with no file is a usage error"
          COMMAND bash -c "\"$<TARGET_FILE:kestrel>\" validate; test $? -eq 2")
+
+# kestrel run's output folder under another run, planted links, a full disk, signals, a full stdout.
+add_test(NAME "kestrel run keeps its outputs its own and whole: held folder, two runs, links, full disk, signals"
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/run_outputs.sh $<TARGET_FILE:kestrel> ${CMAKE_SOURCE_DIR})
