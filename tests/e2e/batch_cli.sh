@@ -42,6 +42,16 @@ for bad in 4/3 0/3 3 a/b; do
     [ "$status" = 2 ] && grep -q -- "--shard wants K/N" bad.log || fail "--shard $bad: exit $status: $(cat bad.log)"
 done
 
+# A second batch into a folder that a batch holds: refused at once, exit 1.
+mkdir held && : >held/.kestrel.lock
+flock held/.kestrel.lock sleep 30 &
+holder=$!
+sleep 0.2
+status=0
+"$kestrel" batch "$sweep" --out held >held.log 2>&1 || status=$?
+kill "$holder"
+[ "$status" = 1 ] && grep -q "another kestrel run is writing into this folder" held.log || fail "held folder: exit $status"
+
 # Ctrl-C a little after the start: exit 130, every row that is there is a whole flight.
 "$kestrel" batch "$sweep" -j 1 --out stopped >stopped.log 2>&1 &
 pid=$!

@@ -7,6 +7,7 @@
 #include "batch/summary.h"
 #include "components/registry.h"
 #include "io/output_file.h"
+#include "io/output_lock.h"
 #include "xml/error.h"
 
 #include <charconv>
@@ -190,10 +191,12 @@ int command_batch(const std::vector<std::string>& given)
 
     const std::filesystem::path folder =
         sharded ? out / ("shard-" + std::to_string(options.shard.k) + "-of-" + std::to_string(options.shard.n)) : out;
-    std::error_code ec;
-    std::filesystem::create_directories(folder, ec);
-    if (ec) {
-        std::cerr << "kestrel batch: cannot create " << folder.string() << ": " << ec.message() << "\n";
+    // The batch's folder is its own while it flies: a second batch into it fails here, at once.
+    std::optional<kestrel::OutputLock> lock;
+    try {
+        lock.emplace(folder);
+    } catch (const std::runtime_error& e) {
+        std::cerr << e.what() << "\n";
         return 1;
     }
     options.out = folder;
