@@ -167,6 +167,14 @@ int command_batch(const std::vector<std::string>& given)
         return 2;
     }
 
+    for (const auto& f : files) {
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(f, ec)) {
+            std::cerr << f.string() << ": error: cannot open file: "
+                      << (std::filesystem::exists(f, ec) ? "not a regular file" : "no such file") << "\n";
+            return 1;
+        }
+    }
     kestrel::Registry registry;
     kestrel::register_builtin_components(registry);
     kestrel::BatchSpec spec;
