@@ -1,6 +1,7 @@
 #include "script/checkpoint.h"
 
 #include "io/record_io.h"
+#include "script/checkpoint_checks.h"
 #include "xml/error.h"
 
 #include <cerrno>
@@ -13,7 +14,9 @@
 namespace kestrel {
 namespace {
 
-constexpr std::uint64_t format_version = 2; // 2: sim.held
+// 3: a CRC-32 ending every record; 2: sim.held.
+constexpr std::uint64_t format_version = 3;
+const char* const other_version = "a checkpoint is read by a Kestrel of its own format: fly the run again with --save-at";
 constexpr std::size_t motion_fields = 7;
 
 void fnv(std::uint64_t& h, std::string_view bytes)
@@ -34,16 +37,24 @@ std::string file_text(const std::filesystem::path& path)
     return text.str();
 }
 
-RecordReader& header(RecordReader& in, Checkpoint& c)
+RecordReader& header(RecordReader& in, Checkpoint& c, CheckpointLines& lines)
 {
-    const auto version = in.integer("kestrel-checkpoint");
-    if (version != format_version)
-        in.fail("kestrel-checkpoint", "format version " + std::to_string(version) + " is not this Kestrel's (" +
-                                          std::to_string(format_version) + ")");
+    in.version("kestrel-checkpoint", format_version, other_version);
     c.script = in.text("script");
+    lines.script = in.line();
     c.time = in.doubles("time", 1)[0];
+    lines.time = in.line();
     c.fingerprint = in.integer("fingerprint");
     return in;
+}
+
+bool flag(RecordReader& in, const std::string& name, int& line)
+{
+    const auto v = in.integer(name);
+    line = in.line();
+    if (v > 1)
+        in.fail(name, "expected 0 or 1, found " + std::to_string(v));
+    return v == 1;
 }
 
 } // namespace
@@ -123,7 +134,8 @@ std::filesystem::path checkpoint_script(const std::filesystem::path& file)
     std::ifstream f = open_checkpoint(file);
     RecordReader in(f, file.string());
     Checkpoint c;
-    header(in, c);
+    CheckpointLines lines;
+    header(in, c, lines);
     return c.script;
 }
 
@@ -132,25 +144,26 @@ Checkpoint read_checkpoint(const std::filesystem::path& file, const Scenario& s,
     std::ifstream f = open_checkpoint(file);
     RecordReader in(f, file.string());
     Checkpoint c;
-    header(in, c);
+    CheckpointLines lines;
+    header(in, c, lines);
     if (c.fingerprint != scenario_fingerprint(s))
         in.fail("fingerprint", "the checkpoint was saved from a different script or aircraft than " + s.file.string() +
                                    " and " + s.vehicle->file.string() + " as they are now; a resumed run would not be "
                                    "the one that was saved");
     c.sim = read_snapshot(in, sim.snapshot());
-    if (!(c.sim.start_time == s.start_time))
-        in.fail("sim.start-time", "the checkpoint's run starts at another time than the script's");
 
     RunProgress& r = c.run;
     r.iteration = in.integer("run.iteration");
-    if (r.iteration > s.step_count)
-        in.fail("run.iteration", "step " + std::to_string(r.iteration) + " is past the run's end (" +
-                                     std::to_string(s.step_count) + " steps)");
+    lines.iteration = in.line();
     r.variables = in.doubles("run.variables", s.variables.size());
-    const auto events = in.doubles("run.events", 3 * s.events.size());
+    lines.events_read = in.doubles("run.events", 3 * s.events.size());
+    lines.events = in.line();
+    const auto& events = lines.events_read;
     for (std::size_t i = 0; i < s.events.size(); ++i)
         r.events.push_back({events[3 * i] != 0.0, events[3 * i + 1] != 0.0, events[3 * i + 2]});
-    const auto motions = in.doubles("run.motions");
+    lines.motions_read = in.doubles("run.motions");
+    lines.motions = in.line();
+    const auto& motions = lines.motions_read;
     if (motions.size() % motion_fields != 0)
         in.fail("run.motions", "expected " + std::to_string(motion_fields) + " values per motion");
     for (std::size_t i = 0; i < motions.size(); i += motion_fields) {
@@ -161,7 +174,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& file, const Scenario& s,
         const double limit = signal ? static_cast<double>(s.vehicle->signals.size()) : static_cast<double>(s.variables.size());
         if (!(signal || variable) || !(m[1] >= 0.0 && m[1] < limit) || m[1] != std::floor(m[1]) ||
             (signal && s.vehicle->signals.info(static_cast<SignalId>(m[1])).access != SignalAccess::input))
-            in.fail("run.motions", "motion " + std::to_string(i / motion_fields) + " has no valid target");
+            in.fail("run.motions", "motion " + std::to_string(i / motion_fields + 1) + " has no valid target");
         motion.target.kind = signal ? ValueRef::Kind::signal : ValueRef::Kind::variable;
         motion.target.index = static_cast<std::uint32_t>(m[1]);
         motion.ramp = m[2] != 0.0;
@@ -171,11 +184,16 @@ Checkpoint read_checkpoint(const std::filesystem::path& file, const Scenario& s,
         motion.duration = m[6];
         r.motions.push_back(motion);
     }
-    r.limit_was_exceeded = in.integer("run.limit-exceeded") != 0;
+    r.limit_was_exceeded = flag(in, "run.limit-exceeded", lines.limit);
     r.output_rows = in.integers("run.output-rows", s.outputs.size());
-    for (std::size_t i = 0; i < s.outputs.size(); ++i)
+    lines.output_rows = in.line();
+    for (std::size_t i = 0; i < s.outputs.size(); ++i) {
         r.outputs.push_back(in.text("run.output"));
+        lines.outputs.push_back(in.line());
+    }
     in.integer("end");
+    in.finish("end");
+    cross_check(in, lines, c, s);
     return c;
 }
 

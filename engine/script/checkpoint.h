@@ -1,7 +1,8 @@
 // Checkpoints of scripted runs (kestrel run --save-at T FILE, --resume FILE): the simulation's
 // snapshot and the runner's progress in one text file of records (io/record_io.h). A fingerprint of the
 // script and aircraft files and of the vehicle's layout makes a resume with anything else an error, as
-// the run could not then be the one that was saved.
+// the run could not then be the one that was saved; each record's CRC-32 finds accidental damage and
+// cross-checks of the records against each other find records that are whole but not of one run.
 #pragma once
 
 #include "script/run_progress.h"
@@ -9,6 +10,7 @@
 #include "sim/simulation.h"
 
 #include <filesystem>
+#include <string>
 
 namespace kestrel {
 
@@ -31,7 +33,9 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c);
 std::filesystem::path checkpoint_script(const std::filesystem::path& file);
 
 // Reads the whole checkpoint for `s`, flown by simulations like `sim`. Throws LoadError naming the
-// file, line and record that is wrong (including a fingerprint that is not this script's).
+// file, line and record that is wrong: damaged (a checksum), of another format version, of another
+// script (the fingerprint), or not consistent with itself or the script (time, steps, events, outputs).
 Checkpoint read_checkpoint(const std::filesystem::path& file, const Scenario& s, const Simulation& sim);
+
 
 } // namespace kestrel

@@ -18,7 +18,7 @@ void write_snapshot(RecordWriter& out, const SimulationSnapshot& s)
     out.doubles("sim.k1", s.k1);
     out.doubles("sim.signals", s.signals);
     out.integers("sim.hints", std::vector<std::uint64_t>(s.hints.begin(), s.hints.end()));
-    out.doubles("sim.held", s.cache); // the key keeps format version 2
+    out.doubles("sim.held", s.cache); // the step caches' record since format version 2
     out.doubles("sim.mass", s.mass);
     out.doubles("sim.ground-anchor", s.ground_anchor_ecef.data(), 3);
     out.doubles("sim.ground-up", s.ground_up_ecef.data(), 3);
@@ -31,7 +31,10 @@ SimulationSnapshot read_snapshot(RecordReader& in, const SimulationSnapshot& lik
     s.steps = in.integer("sim.steps");
     s.x = in.doubles("sim.x", like.x.size());
     s.z = in.doubles("sim.z", like.z.size());
-    s.k1_valid = in.integer("sim.k1-valid") != 0;
+    const auto k1_valid = in.integer("sim.k1-valid");
+    if (k1_valid > 1)
+        in.fail("sim.k1-valid", "expected 0 or 1, found " + std::to_string(k1_valid));
+    s.k1_valid = k1_valid == 1;
     s.k1 = in.doubles("sim.k1", like.k1.size());
     s.signals = in.doubles("sim.signals", like.signals.size());
     for (auto h : in.integers("sim.hints", like.hints.size())) {

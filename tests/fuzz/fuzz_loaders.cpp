@@ -1,13 +1,17 @@
 // libFuzzer target for the aircraft, script and checkpoint loaders: any input must load or fail with a
 // LoadError, never crash, hang or trip a sanitizer. The first byte picks the loader (bit 1 set: a
 // checkpoint; else bit 0: a script or an aircraft); the rest is the file. A checkpoint's records are
-// fuzzed after a valid header for NASA case 1, so that the fingerprint does not stop them all.
+// fuzzed after a valid header for NASA case 1, so that the fingerprint does not stop them all; with
+// bit 2 set, each fuzzed line is given its checksum, so that the checks behind it are reached too.
+#include "io/crc32.h"
+#include "io/record_io.h"
 #include "script/checkpoint.h"
 #include "script/scenario.h"
 #include "model/vehicle.h"
 #include "xml/diagnostics.h"
 #include "xml/error.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -44,9 +48,25 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const auto path = dir / "input.kcp";
         {
             std::ofstream out(path, std::ios::binary | std::ios::trunc);
-            out << "kestrel-checkpoint 1 2\nscript " << script.size() << "\n" << script << "\ntime 1 0p+0\nfingerprint 1 "
-                << kestrel::scenario_fingerprint(scenario) << "\n";
-            out.write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
+            kestrel::RecordWriter header(out);
+            header.integer("kestrel-checkpoint", 3);
+            header.text("script", script);
+            const double time = 0.0;
+            header.doubles("time", &time, 1);
+            header.integer("fingerprint", kestrel::scenario_fingerprint(scenario));
+            const std::string_view rest(reinterpret_cast<const char*>(data + 1), size - 1);
+            if (!(data[0] & 4)) {
+                out << rest;
+            } else {
+                for (std::size_t at = 0; at < rest.size();) {
+                    const auto end = std::min(rest.find('\n', at), rest.size());
+                    const auto line = rest.substr(at, end - at);
+                    char crc[16];
+                    std::snprintf(crc, sizeof crc, " %08x\n", static_cast<unsigned>(kestrel::crc32(line)));
+                    out << line << crc;
+                    at = end + 1;
+                }
+            }
         }
         try {
             (void)kestrel::read_checkpoint(path, scenario, sim);

@@ -111,6 +111,37 @@ TEST_CASE("a checkpoint holds the runner's progress: variables, pending delays, 
     }
 }
 
+TEST_CASE("a run resumed after a <trim> action, which restarts the simulation's clock, is bit-identical", "[checkpoint]")
+{
+    TempDir dir("checkpoint-trim");
+    const auto script = dir.write("script.xml", R"x(<?xml version="1.0"?>
+<script name="trim in flight">
+  <aircraft file=")x" + (source / "aircraft/c172/c172.xml").string() + R"x("/>
+  <initial>
+    <height unit="ft">3000</height><true_airspeed unit="kt">100</true_airspeed>
+    <state name="propulsion/crankshaft/speed" unit="rpm">2300</state>
+  </initial>
+  <run step="0.01 s" end="8 s"/>
+  <event time="0 s"><set signal="controls/throttle" value="0.6"/></event>
+  <event time="2 s">
+    <trim mode="level" airspeed="100 kt">
+      <control signal="controls/elevator" min="-1" max="1"/><control signal="controls/throttle" min="0" max="1"/>
+    </trim>
+  </event>
+  <event time="3 s"><ramp signal="controls/elevator" to="-0.1" duration="2 s"/></event>
+  <output file="out.csv" rate="10 Hz">
+    <column signal="time" header="t"/><column signal="velocity/climb-rate" header="vs"/>
+    <column signal="controls/elevator" header="de"/>
+  </output>
+</script>
+)x");
+    for (double t : {1.5, 2.0, 4.25}) {
+        INFO("saved at t = " << t);
+        const auto [whole, resumed] = straight_and_resumed(script, t, "out.csv");
+        CHECK(resumed == whole);
+    }
+}
+
 TEST_CASE("the embedding API restores a simulation's snapshot and repeats its steps bit for bit", "[checkpoint]")
 {
     const Scenario s = load_scenario(source / "scripts/c172/takeoff.xml");
@@ -175,10 +206,10 @@ TEST_CASE("a checkpoint of another script, or a damaged one, is refused with fil
     std::string corrupt = good;
     const auto at = corrupt.find("sim.x 13 ") + 9;
     corrupt.replace(at, 1, "z");
-    refused(corrupt, "is not a hexadecimal floating-point number", same);
+    refused(corrupt, "sim.x: the record's checksum does not match its content: the checkpoint is damaged", same);
     std::string wrong_size = good;
     wrong_size.replace(wrong_size.find("sim.x 13"), 8, "sim.x 12");
-    refused(wrong_size, "sim.x: expected 13 values, found 12", same);
+    refused(wrong_size, "sim.x: the record's checksum does not match its content", same);
 
     // Through the command line: exit 1 and the located message, no output written.
     const auto file = dir.write("bad.kcp", good.substr(0, 200));
