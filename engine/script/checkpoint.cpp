@@ -14,7 +14,7 @@
 namespace kestrel {
 namespace {
 
-// 3: a CRC-32 ending every record; 2: sim.held.
+// 3: a CRC-32 ending every record, an absolute script path; 2: sim.held.
 constexpr std::uint64_t format_version = 3;
 const char* const other_version = "a checkpoint is read by a Kestrel of its own format: fly the run again with --save-at";
 constexpr std::size_t motion_fields = 7;
@@ -42,6 +42,8 @@ RecordReader& header(RecordReader& in, Checkpoint& c, CheckpointLines& lines)
     in.version("kestrel-checkpoint", format_version, other_version);
     c.script = in.text("script");
     lines.script = in.line();
+    if (!c.script.is_absolute())
+        in.fail_at(lines.script, "script", "the script's path '" + c.script.string().substr(0, 200) + "' is not absolute");
     c.time = in.doubles("time", 1)[0];
     lines.time = in.line();
     c.fingerprint = in.integer("fingerprint");
@@ -78,7 +80,7 @@ void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c)
     std::ostringstream text;
     RecordWriter out(text);
     out.integer("kestrel-checkpoint", format_version);
-    out.text("script", c.script.string());
+    out.text("script", std::filesystem::absolute(c.script).lexically_normal().string());
     out.doubles("time", &c.time, 1);
     out.integer("fingerprint", c.fingerprint);
     write_snapshot(out, c.sim);
@@ -136,6 +138,10 @@ std::filesystem::path checkpoint_script(const std::filesystem::path& file)
     Checkpoint c;
     CheckpointLines lines;
     header(in, c, lines);
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(c.script, ec))
+        in.fail_at(lines.script, "script", "the script it was saved from, " + c.script.string() +
+                                               ", is not there (moved?); give it: kestrel run SCRIPT --resume FILE");
     return c.script;
 }
 

@@ -15,7 +15,7 @@
 namespace kestrel {
 
 struct Checkpoint {
-    std::filesystem::path script; // the script it was saved from
+    std::filesystem::path script; // the script it was saved from (written absolute)
     double time = 0.0;            // simulated time it was saved at [s]
     std::uint64_t fingerprint = 0;
     SimulationSnapshot sim;
@@ -25,11 +25,13 @@ struct Checkpoint {
 // FNV-1a over the script and aircraft texts and the vehicle's signal and state names.
 std::uint64_t scenario_fingerprint(const Scenario& s);
 
-// Written as FILE.partial and renamed, so a checkpoint file is complete or absent.
+// Written as FILE.partial and renamed, so a checkpoint file is complete or absent. The script's path
+// is written absolute (against the working folder), so a resume from any folder finds it.
 // Throws std::runtime_error when the file cannot be written.
 void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c);
 
-// The script a checkpoint file names (its first records only). Throws LoadError.
+// The script a checkpoint file names (its first records only). Throws LoadError, also when that
+// script is not there.
 std::filesystem::path checkpoint_script(const std::filesystem::path& file);
 
 // Reads the whole checkpoint for `s`, flown by simulations like `sim`. Throws LoadError naming the

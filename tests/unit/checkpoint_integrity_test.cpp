@@ -308,6 +308,8 @@ TEST_CASE("a checkpoint of another format version, or with more after its end, i
     const int lines = static_cast<int>(std::count(good.begin(), good.end(), '\n'));
     CHECK_THAT(reader.refusal(good + "x"),
                Catch::Contains("bad.kcp:" + std::to_string(lines + 1) + ": error: end: the file goes on after its last record"));
+    CHECK_THAT(reader.refusal(replaced(good, "script", [](RecordWriter& out) { out.text("script", "scripts/a.xml"); })),
+               Catch::Contains("bad.kcp:2: error: script: the script's path 'scripts/a.xml' is not absolute"));
     CHECK_THAT(reader.refusal(good.substr(0, good.find('\n')) + "\n"),
                Catch::Contains("bad.kcp:2: error: script: the file ends where the record 'script' was expected"));
 }
