@@ -1,5 +1,6 @@
 #include "script/checkpoint.h"
 
+#include "io/csv_writer.h"
 #include "io/record_io.h"
 #include "script/checkpoint_checks.h"
 #include "xml/error.h"
@@ -201,6 +202,44 @@ Checkpoint read_checkpoint(const std::filesystem::path& file, const Scenario& s,
     in.finish("end");
     cross_check(in, lines, c, s);
     return c;
+}
+
+namespace {
+
+// The same file, or the same place for one that does not exist yet.
+bool same_file(const std::filesystem::path& a, const std::filesystem::path& b)
+{
+    std::error_code ea, eb;
+    if (std::filesystem::exists(a, ea) && std::filesystem::exists(b, eb))
+        return std::filesystem::equivalent(a, b, ea);
+    const auto canonical = [](const std::filesystem::path& p) {
+        std::error_code ec;
+        auto c = std::filesystem::weakly_canonical(std::filesystem::absolute(p, ec), ec);
+        return ec ? std::filesystem::absolute(p).lexically_normal() : c;
+    };
+    return canonical(a) == canonical(b);
+}
+
+} // namespace
+
+std::string checkpoint_overwrites(const std::filesystem::path& file, const Scenario& s,
+                                  const std::filesystem::path& out_dir)
+{
+    std::error_code ec;
+    if (std::filesystem::is_directory(file, ec))
+        return "a folder";
+    std::vector<std::pair<std::filesystem::path, std::string>> taken = {{s.file, "the script"},
+                                                                        {s.vehicle->file, "the aircraft"}};
+    for (const auto& o : s.outputs) {
+        taken.push_back({out_dir / o.file, "the output"});
+        taken.push_back({CsvWriter::partial_path(out_dir / o.file), "the partial output"});
+    }
+    auto partial = file;
+    partial += ".partial"; // written first, then renamed
+    for (const auto& [path, what] : taken)
+        if (same_file(file, path) || same_file(partial, path))
+            return what + " " + path.string();
+    return {};
 }
 
 } // namespace kestrel

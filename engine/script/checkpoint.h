@@ -39,5 +39,10 @@ std::filesystem::path checkpoint_script(const std::filesystem::path& file);
 // script (the fingerprint), or not consistent with itself or the script (time, steps, events, outputs).
 Checkpoint read_checkpoint(const std::filesystem::path& file, const Scenario& s, const Simulation& sim);
 
+// What a checkpoint written to `file` during the run of `s` into `out_dir` would overwrite: "the
+// script …", "the aircraft …", "the output …" (or its partial file), "a folder"; empty if nothing.
+// Paths are compared as files, through symlinks, "..", and hard links.
+std::string checkpoint_overwrites(const std::filesystem::path& file, const Scenario& s,
+                                  const std::filesystem::path& out_dir);
 
 } // namespace kestrel

@@ -1,5 +1,6 @@
 // kestrel run --save-at and --resume through the command line: a checkpoint names its script so that a
-// resume from any folder finds it.
+// resume from any folder finds it, and a checkpoint path that is the script, its aircraft or one of the
+// run's outputs is refused before the run starts (exit 2), however the path is spelled.
 #include <catch2/catch.hpp>
 
 #include "script/checkpoint.h"
@@ -22,6 +23,8 @@ int kestrel_in(const fs::path& cwd, const std::string& args)
     const int status = std::system(cmd.c_str());
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
+
+std::string q(const fs::path& p) { return "\"" + p.string() + "\""; }
 
 // A falling sphere's script and aircraft in dir/flight.
 fs::path flight(const TempDir& dir)
@@ -65,4 +68,43 @@ TEST_CASE("a checkpoint saved from one folder resumes from another: it names its
                                ", is not there (moved?); give it: kestrel run SCRIPT --resume FILE"));
     CHECK(kestrel_in(dir.path / "b", "run ../moved/script.xml --resume ../save.kcp --out out") == 0);
     CHECK(test::read_file(dir.path / "b" / "out" / "out.csv") == whole);
+}
+
+TEST_CASE("kestrel run --save-at refuses, before the run, a path that is the script, its aircraft or an output", "[checkpoint]")
+{
+    TempDir dir("checkpoint-clobber");
+    const fs::path script = flight(dir);
+    const fs::path aircraft = dir.path / "flight" / "aircraft.xml";
+    const std::string aircraft_text = test::read_file(aircraft), script_text = test::read_file(script);
+    fs::create_directories(dir.path / "flight" / "sub");
+    fs::create_symlink(aircraft, dir.path / "link.xml");
+    fs::create_directories(dir.path / "real-out");
+    fs::create_directory_symlink(dir.path / "real-out", dir.path / "out-link");
+
+    struct Case {
+        std::string save, out, taken;
+    };
+    const fs::path& d = dir.path;
+    for (const Case& c : {
+             Case{script.string(), "o", "that is the script " + script.string()},
+             Case{(d / "flight" / "sub" / ".." / "aircraft.xml").string(), "o", "that is the aircraft"},
+             Case{(d / "link.xml").string(), "o", "that is the aircraft"},
+             Case{"o/out.csv", "o", "that is the output o/out.csv"},
+             Case{"o/../o/out.partial.csv", "o", "that is the partial output o/out.partial.csv"},
+             Case{(d / "out-link" / "out.csv").string(), (d / "real-out").string(), "that is the output"},
+             Case{(d / "flight").string(), "o", "that is a folder"},
+         }) {
+        INFO(c.save);
+        CHECK(kestrel_in(d, "run " + q(script) + " --out " + q(c.out) + " --save-at 1 " + q(c.save)) == 2);
+        const std::string err = test::read_file(d / "err.txt");
+        CHECK_THAT(err, Catch::Contains("kestrel run: --save-at 1 " + c.save + ": " + c.taken));
+        CHECK_THAT(err, Catch::Contains("the checkpoint would overwrite it"));
+        CHECK(!fs::exists(d / "o"));
+        CHECK(fs::is_empty(d / "real-out"));
+        CHECK(test::read_file(aircraft) == aircraft_text);
+        CHECK(test::read_file(script) == script_text);
+    }
+    // Beside them all is fine.
+    CHECK(kestrel_in(d, "run " + q(script) + " --out o --save-at 1 " + q(d / "flight" / "sub" / "save.kcp")) == 0);
+    CHECK(fs::exists(d / "flight" / "sub" / "save.kcp"));
 }

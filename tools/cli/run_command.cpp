@@ -155,6 +155,11 @@ int command_run(const std::vector<std::string>& args)
                       << scenario->end_time() << " s)\n";
             return 2;
         }
+        if (const auto taken = kestrel::checkpoint_overwrites(options.save_file, *scenario, out_dir); !taken.empty()) {
+            std::cerr << "kestrel run: --save-at " << *options.save_at << " " << options.save_file.string() << ": that is "
+                      << taken << "; the checkpoint would overwrite it\n";
+            return 2;
+        }
         std::cerr << "checkpoint at t = " << *options.save_at << " s to "
                   << std::filesystem::absolute(options.save_file).string() << "\n";
     }
