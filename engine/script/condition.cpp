@@ -9,6 +9,7 @@ namespace kestrel {
 
 // Recursive descent over:  or := and ('or' and)* ; and := unary ('and' unary)* ;
 // unary := 'not' unary | '(' or ')' | operand cmp operand ; operand := name | number [unit].
+// It recurses only into '(' and `not`, at most max_condition_depth levels.
 class ConditionParser {
 public:
     ConditionParser(std::string_view text, const NameResolver& resolve) : text_(text), resolve_(resolve) {}
@@ -21,14 +22,25 @@ public:
         c.root_ = parse_or();
         skip_space();
         if (pos_ != text_.size())
-            fail("unexpected '" + std::string(text_.substr(pos_)) + "'");
+            fail("unexpected '" + excerpt(text_.substr(pos_)) + "'");
         return c;
     }
 
 private:
     [[noreturn]] void fail(const std::string& what) const
     {
-        throw std::invalid_argument("in condition '" + std::string(text_) + "': " + what);
+        throw std::invalid_argument("in condition '" + excerpt(text_) + "': " + what);
+    }
+
+    // A long condition is quoted by its start, so that an error stays one readable line.
+    static std::string excerpt(std::string_view s)
+    {
+        std::size_t shown = 60;
+        if (s.size() <= shown)
+            return std::string(s);
+        while (shown > 0 && (static_cast<unsigned char>(s[shown]) & 0xC0) == 0x80)
+            --shown; // not inside a UTF-8 character
+        return std::string(s.substr(0, shown)) + "…";
     }
 
     void skip_space()
@@ -67,48 +79,54 @@ private:
         return static_cast<std::uint32_t>(c_->nodes_.size() - 1);
     }
 
-    std::uint32_t parse_or()
+    std::uint32_t parse_or() { return parse_chain(Condition::Node::Op::any); }
+
+    // One `or` chain of `and` chains, or one `and` chain of unaries: a single node for the whole chain.
+    std::uint32_t parse_chain(Condition::Node::Op op)
     {
-        std::uint32_t left = parse_and();
-        while (take_keyword("or")) {
-            Condition::Node n;
-            n.op = Condition::Node::Op::any;
-            n.left = left;
-            n.right = parse_and();
-            left = add(n);
-        }
-        return left;
+        const bool any = op == Condition::Node::Op::any;
+        const auto term = [&] { return any ? parse_chain(Condition::Node::Op::all) : parse_unary(); };
+        std::vector<std::uint32_t> terms{term()};
+        while (take_keyword(any ? "or" : "and"))
+            terms.push_back(term());
+        if (terms.size() == 1)
+            return terms.front();
+        Condition::Node n;
+        n.op = op;
+        n.first = static_cast<std::uint32_t>(c_->operands_.size());
+        n.count = static_cast<std::uint32_t>(terms.size());
+        c_->operands_.insert(c_->operands_.end(), terms.begin(), terms.end());
+        return add(n);
     }
 
-    std::uint32_t parse_and()
+    // Each '(' and `not` is one level deeper, both here and in Condition::eval.
+    void descend()
     {
-        std::uint32_t left = parse_unary();
-        while (take_keyword("and")) {
-            Condition::Node n;
-            n.op = Condition::Node::Op::all;
-            n.left = left;
-            n.right = parse_unary();
-            left = add(n);
-        }
-        return left;
+        if (++depth_ > max_condition_depth)
+            fail("parentheses and 'not' nested more than " + std::to_string(max_condition_depth) +
+                 " levels deep (the limit), at character " + std::to_string(pos_ + 1));
     }
 
     std::uint32_t parse_unary()
     {
         if (take_keyword("not")) {
+            descend();
             Condition::Node n;
             n.op = Condition::Node::Op::negate;
-            n.left = parse_unary();
+            n.first = parse_unary();
+            --depth_;
             return add(n);
         }
         skip_space();
         if (pos_ < text_.size() && text_[pos_] == '(') {
+            descend();
             ++pos_;
             const std::uint32_t inner = parse_or();
             skip_space();
             if (pos_ >= text_.size() || text_[pos_] != ')')
                 fail("missing ')'");
             ++pos_;
+            --depth_;
             return inner;
         }
         return parse_comparison();
@@ -167,26 +185,29 @@ private:
             const char* first = text_.data() + pos_ + (ch == '+' ? 1 : 0);
             const auto [end, ec] = std::from_chars(first, text_.data() + text_.size(), v);
             if (ec != std::errc() || !std::isfinite(v))
-                fail("malformed number at '" + std::string(text_.substr(pos_)) + "'");
+                fail("malformed number at '" + excerpt(text_.substr(pos_)) + "'");
             pos_ = static_cast<std::size_t>(end - text_.data());
             ValueRef r;
             r.kind = ValueRef::Kind::constant;
-            r.value = v;
             // A unit may follow: anything up to a space, a parenthesis or a comparison.
             skip_space();
             std::size_t stop = pos_;
             while (stop < text_.size() && word_char(text_[stop]))
                 ++stop;
             const std::string_view unit_text = text_.substr(pos_, stop - pos_);
-            if (!unit_text.empty() && unit_text != "and" && unit_text != "or") {
-                std::string why;
-                const auto u = parse_unit(unit_text, &why);
-                if (!u)
-                    fail(why);
-                r.value = v * u->scale + u->offset;
-                r.dim = u->dim;
+            const bool has_unit = !unit_text.empty() && unit_text != "and" && unit_text != "or";
+            std::string why;
+            const auto u = has_unit ? parse_unit(unit_text, &why) : std::optional<Unit>(Unit{});
+            if (!u)
+                fail(why);
+            const std::string_view number(first, static_cast<std::size_t>(end - first));
+            const auto si = checked_si(v, *u, number, has_unit ? unit_text : std::string_view(), &why);
+            if (!si)
+                fail(why);
+            r.value = *si;
+            r.dim = u->dim;
+            if (has_unit)
                 pos_ = stop;
-            }
             return r;
         }
         const std::string_view name = peek_word();
@@ -204,6 +225,7 @@ private:
     std::string_view text_;
     const NameResolver& resolve_;
     std::size_t pos_ = 0;
+    int depth_ = 0;
     Condition* c_ = nullptr;
     std::string last_name_;
 };

@@ -27,6 +27,11 @@ struct ValueRef {
 // Resolves a name to a signal or script variable; returns nullopt (with `why`) for an unknown name.
 using NameResolver = std::function<std::optional<ValueRef>(std::string_view name, std::string& why)>;
 
+// At most this many levels of parentheses and `not` in one condition. The parser descends once per
+// level and evaluation once per level, so the bound keeps both off the end of the stack; a long chain
+// of `and`/`or` adds no level.
+inline constexpr int max_condition_depth = 100;
+
 class Condition {
 public:
     enum class Compare : std::uint8_t { lt, le, gt, ge, eq, ne };
@@ -46,11 +51,13 @@ public:
     const std::string& text() const { return text_; }
 
 private:
+    // `all` and `any` hold a whole chain (operands_[first, first + count)), so that `a and b and c …`
+    // is one level deep however long it is; `negate` holds its operand in `first`.
     struct Node {
         enum class Op : std::uint8_t { compare, all, any, negate } op = Op::compare;
         Compare cmp = Compare::lt;
         ValueRef a, b;
-        std::uint32_t left = 0, right = 0;
+        std::uint32_t first = 0, count = 0;
     };
 
     template <class Read>
@@ -58,9 +65,17 @@ private:
     {
         const Node& n = nodes_[i];
         switch (n.op) {
-        case Node::Op::all: return eval(n.left, value) && eval(n.right, value);
-        case Node::Op::any: return eval(n.left, value) || eval(n.right, value);
-        case Node::Op::negate: return !eval(n.left, value);
+        case Node::Op::all:
+            for (std::uint32_t k = n.first; k < n.first + n.count; ++k)
+                if (!eval(operands_[k], value))
+                    return false;
+            return true;
+        case Node::Op::any:
+            for (std::uint32_t k = n.first; k < n.first + n.count; ++k)
+                if (eval(operands_[k], value))
+                    return true;
+            return false;
+        case Node::Op::negate: return !eval(n.first, value);
         case Node::Op::compare: break;
         }
         const double a = n.a.kind == ValueRef::Kind::constant ? n.a.value : value(n.a);
@@ -78,6 +93,7 @@ private:
 
     friend class ConditionParser;
     std::vector<Node> nodes_;
+    std::vector<std::uint32_t> operands_;
     std::uint32_t root_ = 0;
     std::string text_;
 };
