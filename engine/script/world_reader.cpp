@@ -69,7 +69,7 @@ StandardAtmosphere1976 read_atmosphere(const std::optional<XmlNode>& node)
         const auto v = parse_number(t->text());
         if (!v)
             t->fail("'" + t->text() + "' is not a number");
-        offset = *v * u.scale;
+        offset = t->si_value(*v, Unit{u.scale, 0.0, u.dim}, t->text(), "K");
     }
     try {
         return StandardAtmosphere1976(offset);

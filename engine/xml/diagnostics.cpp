@@ -52,8 +52,18 @@ void Diagnostics::claim_subtree(const XmlNode& failed)
     const auto walk = [this](const tinyxml2::XMLElement* el, const auto& self) -> void {
         for (const auto* a = el->FirstAttribute(); a; a = a->Next()) {
             const std::string_view value = a->Value();
-            if (!value.empty() && (std::string_view(a->Name()) == "name" || value.find('/') != std::string_view::npos))
+            if (!value.empty() && (std::string_view(a->Name()) == "name" || value.find('/') != std::string_view::npos)) {
                 claims_.insert(std::string(value));
+                // A name refused for an empty part ('controls//elevator') claims the name it meant.
+                std::string meant;
+                for (const char c : value)
+                    if (c != '/' || (!meant.empty() && meant.back() != '/'))
+                        meant.push_back(c);
+                if (!meant.empty() && meant.back() == '/')
+                    meant.pop_back();
+                if (!meant.empty())
+                    claims_.insert(meant);
+            }
         }
         for (const auto* c = el->FirstChildElement(); c; c = c->NextSiblingElement())
             self(c, self);

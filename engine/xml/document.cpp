@@ -27,19 +27,42 @@ std::string_view trim(std::string_view s)
     return s.substr(first, last - first + 1);
 }
 
-// "a length", "an angle".
-std::string with_article(const std::string& noun)
-{
-    const bool vowel = !noun.empty() && std::string_view("aeiou").find(noun.front()) != std::string_view::npos;
-    return (vowel ? "an " : "a ") + noun;
-}
-
 std::string join(const std::set<std::string, std::less<>>& names)
 {
     std::string out;
     for (const auto& n : names)
         out += (out.empty() ? "<" : ", <") + n + ">";
     return out;
+}
+
+// A file in UTF-16 or UTF-32, or with a NUL byte, would reach tinyxml2 as UTF-8 and fail with a bare
+// error code at a misleading line; name what it is instead, at the line of the first NUL.
+void check_encoding(const std::string& file, const std::string& content)
+{
+    struct Mark {
+        std::string_view bytes;
+        const char* name;
+    };
+    static constexpr Mark marks[] = {{{"\xFF\xFE\0\0", 4}, "UTF-32 (little-endian)"},
+                                     {{"\0\0\xFE\xFF", 4}, "UTF-32 (big-endian)"},
+                                     {{"\xFF\xFE", 2}, "UTF-16 (little-endian)"},
+                                     {{"\xFE\xFF", 2}, "UTF-16 (big-endian)"}};
+    for (const Mark& m : marks)
+        if (std::string_view(content).substr(0, m.bytes.size()) == m.bytes)
+            throw LoadError(file, 1, "",
+                            std::string("malformed XML: the file is ") + m.name +
+                                " by its byte-order mark; Kestrel reads UTF-8 only: save it as UTF-8");
+    const auto nul = content.find('\0');
+    if (nul == std::string::npos)
+        return;
+    const auto begin = content.begin();
+    const auto line = 1 + std::count(begin, begin + static_cast<std::ptrdiff_t>(nul), '\n');
+    const auto line_start = content.rfind('\n', nul);
+    const auto column = nul - (line_start == std::string::npos ? 0 : line_start + 1) + 1;
+    throw LoadError(file, static_cast<int>(line), "",
+                    "malformed XML: a NUL byte at column " + std::to_string(column) +
+                        "; an XML file is UTF-8 text and has none (is it UTF-16 without a byte-order mark, "
+                        "or not text?)");
 }
 
 // The same limit for a file and a text, so that both fail alike.
@@ -51,20 +74,6 @@ void check_size(const std::string& file, std::uintmax_t size)
 }
 
 } // namespace
-
-std::optional<double> parse_number(std::string_view text)
-{
-    text = trim(text);
-    if (text.empty())
-        return std::nullopt;
-    if (text.front() == '+')
-        text.remove_prefix(1);
-    double value = 0.0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-    if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
-        return std::nullopt;
-    return value;
-}
 
 XmlDocument::XmlDocument(const std::filesystem::path& path) : path_(path), file_(path.string())
 {
@@ -105,6 +114,7 @@ XmlDocument::XmlDocument(FromText, std::string text, std::string display_name) :
 
 void XmlDocument::parse(const std::string& content)
 {
+    check_encoding(file_, content);
     std::size_t tags = 0;
     for (std::size_t i = 0; i < content.size(); ++i) {
         if (content[i] == '<' && ++tags > max_xml_tags) {
@@ -115,9 +125,13 @@ void XmlDocument::parse(const std::string& content)
                                 "large data belongs in the text of a <table>");
         }
     }
-    if (doc_.Parse(content.data(), content.size()) != tinyxml2::XML_SUCCESS)
-        throw LoadError(file_, std::max(1, doc_.ErrorLineNum()), "",
-                        std::string("malformed XML: ") + tinyxml2::XMLDocument::ErrorIDToName(doc_.ErrorID()));
+    if (doc_.Parse(content.data(), content.size()) != tinyxml2::XML_SUCCESS) {
+        std::string why = tinyxml2::XMLDocument::ErrorIDToName(doc_.ErrorID());
+        if (doc_.ErrorID() == tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED)
+            why += ": elements nested more than " + std::to_string(max_xml_depth) +
+                   " levels deep, the limit of the XML reader";
+        throw LoadError(file_, std::max(1, doc_.ErrorLineNum()), "", "malformed XML: " + why);
+    }
     if (const auto* root = doc_.RootElement(); root && root->NextSiblingElement()) {
         const auto* second = root->NextSiblingElement();
         throw LoadError(file_, second->GetLineNum(), tag_of(second),
@@ -167,9 +181,17 @@ void XmlDocument::check_element(const tinyxml2::XMLElement* el, const std::strin
                          "unknown element <" + std::string(el->Name()) + ">" + expected));
         return;
     }
-    if (!it->second.text_read && el->GetText() && !trim(el->GetText()).empty())
-        report(LoadError(file_, el->GetLineNum(), path,
-                         "unexpected text '" + std::string(trim(el->GetText())) + "': this element takes no text"));
+    // Every text node, not only the first that GetText() sees: text after a child element is stray too.
+    for (const auto* n = el->FirstChild(); n && !it->second.text_read; n = n->NextSibling()) {
+        const auto* t = n->ToText();
+        const std::string_view text = t ? std::string_view(t->Value()) : std::string_view();
+        const std::string_view word = trim(text);
+        if (word.empty())
+            continue;
+        // tinyxml2 gives a text node the line of its first character that is not a space.
+        report(LoadError(file_, t->GetLineNum(), path, "unexpected text '" + std::string(word) + "': this element takes no text"));
+        break;
+    }
     for (const auto* attr = el->FirstAttribute(); attr; attr = attr->Next()) {
         if (!it->second.asked_attributes.count(attr->Name())) {
             std::string expected = it->second.asked_attributes.empty()
@@ -295,98 +317,6 @@ std::string XmlNode::raw_text() const
         if (const auto* t = n->ToText())
             out += t->Value();
     return out;
-}
-
-Unit XmlNode::unit(const Dimension& expected, const char* default_unit) const
-{
-    const auto written = attribute("unit");
-    const std::string name = written ? *written : (default_unit ? default_unit : "");
-    if (name.empty() && expected == dim::none)
-        return Unit{1.0, 0.0, dim::none};
-    if (name.empty())
-        fail("missing unit: add unit=\"…\" with a unit of " + describe(expected));
-    std::string why;
-    const auto u = parse_unit(name, &why);
-    if (!u)
-        fail(why);
-    if (!(u->dim == expected))
-        fail("unit '" + name + "' is a unit of " + describe(u->dim) + "; expected a unit of " + describe(expected));
-    return *u;
-}
-
-double XmlNode::quantity(const Dimension& expected, const char* default_unit) const
-{
-    const Unit u = unit(expected, default_unit);
-    const std::string t = text();
-    const auto v = parse_number(t);
-    if (!v)
-        fail(t.empty() ? "missing value: expected a number" : "'" + t + "' is not a number");
-    return *v * u.scale + u.offset;
-}
-
-double XmlNode::child_quantity(const char* name, const Dimension& expected, const char* default_unit) const
-{
-    return required_child(name).quantity(expected, default_unit);
-}
-
-std::optional<double> XmlNode::optional_child_quantity(const char* name, const Dimension& expected,
-                                                       const char* default_unit) const
-{
-    if (auto c = child(name))
-        return c->quantity(expected, default_unit);
-    return std::nullopt;
-}
-
-std::vector<double> XmlNode::quantities(const Dimension& expected, const char* default_unit, std::size_t count) const
-{
-    const Unit u = unit(expected, default_unit);
-    const std::string t = text();
-    std::vector<double> out;
-    std::size_t pos = 0;
-    while (pos < t.size()) {
-        const auto start = t.find_first_not_of(" \t\r\n,", pos);
-        if (start == std::string::npos)
-            break;
-        auto stop = t.find_first_of(" \t\r\n,", start);
-        if (stop == std::string::npos)
-            stop = t.size();
-        const std::string_view word(t.data() + start, stop - start);
-        const auto v = parse_number(word);
-        if (!v)
-            fail("'" + std::string(word) + "' is not a number");
-        out.push_back(*v * u.scale + u.offset);
-        pos = stop;
-    }
-    if (count > 0 && out.size() != count)
-        fail("expected " + std::to_string(count) + " numbers, got " + std::to_string(out.size()));
-    return out;
-}
-
-Eigen::Vector3d XmlNode::vector3(const Dimension& expected, const char* default_unit) const
-{
-    const auto v = quantities(expected, default_unit, 3);
-    return {v[0], v[1], v[2]};
-}
-
-double XmlNode::attribute_quantity(const char* name, const Dimension& expected, const char* default_unit) const
-{
-    const std::string text = required_attribute(name);
-    std::string why;
-    auto q = parse_quantity(text, &why);
-    if (!q)
-        fail(std::string("attribute '") + name + "': " + why);
-    // A bare number takes the default unit; without one it must say its unit.
-    const auto bare = parse_number(text);
-    if (bare && !(expected == dim::none)) {
-        if (!default_unit)
-            fail(std::string("attribute '") + name + "' = '" + text + "' needs a unit of " + describe(expected));
-        const auto u = parse_unit(default_unit);
-        q = Quantity{*bare * u->scale + u->offset, u->dim};
-    }
-    if (!(q->dim == expected))
-        fail(std::string("attribute '") + name + "' = '" + text + "' is " + with_article(describe(q->dim)) +
-             "; expected " + with_article(describe(expected)));
-    return q->value_si;
 }
 
 } // namespace kestrel

@@ -30,6 +30,12 @@ inline constexpr std::uintmax_t max_xml_file_bytes = 64u * 1024u * 1024u;
 // Markup is what costs memory (about 300 bytes per element in the parsed tree and the reader's checks),
 // so its amount is bounded too: at most this many '<' in a file. The C172 has under a thousand.
 inline constexpr std::size_t max_xml_tags = std::size_t{1} << 20;
+// Elements nest at most this many levels, the root being level 1: tinyxml2 counts the document as a
+// level and refuses the content of an element one level deeper (XML_ELEMENT_DEPTH_EXCEEDED). The
+// reader's own walks of the tree (the unused-element check, accept_subtree, the claims of
+// xml/diagnostics.h) recurse once per level and rely on this bound.
+inline constexpr int max_xml_depth = ::TINYXML2_MAX_ELEMENT_DEPTH - 2;
+static_assert(max_xml_depth <= 1000, "the recursive walks of the parsed tree need a small depth bound");
 
 class XmlDocument {
 public:
@@ -122,7 +128,8 @@ public:
     double child_quantity(const char* name, const Dimension& expected, const char* default_unit = nullptr) const;
     std::optional<double> optional_child_quantity(const char* name, const Dimension& expected,
                                                   const char* default_unit = nullptr) const;
-    // Whitespace-separated numbers in SI; `count` > 0 requires exactly that many.
+    // A list of numbers in SI (xml/number_list.h: all separated by whitespace or all by commas);
+    // `count` > 0 requires exactly that many.
     std::vector<double> quantities(const Dimension& expected, const char* default_unit = nullptr,
                                    std::size_t count = 0) const;
     Eigen::Vector3d vector3(const Dimension& expected, const char* default_unit = nullptr) const;
@@ -132,6 +139,10 @@ public:
 
     // The unit named by this element's `unit` attribute (or `default_unit`), checked against `expected`.
     Unit unit(const Dimension& expected, const char* default_unit) const;
+    // `value`, written `number` in this element's unit `u`, in SI; an error at `at_line` (0: this
+    // element's line) when it is out of range once converted (checked_si in xml/units.h).
+    double si_value(double value, const Unit& u, std::string_view number, const char* default_unit,
+                    int at_line = 0) const;
 
 private:
     void mark_used() const;

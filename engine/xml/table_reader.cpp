@@ -1,5 +1,7 @@
 #include "xml/table_reader.h"
 
+#include "xml/number_list.h"
+
 #include <stdexcept>
 
 namespace kestrel {
@@ -17,7 +19,7 @@ std::vector<std::pair<int, std::string>> value_lines(const XmlNode& values)
         if (end == std::string::npos)
             end = text.size();
         const std::string row = text.substr(start, end - start);
-        if (row.find_first_not_of(" \t\r,") != std::string::npos)
+        if (row.find_first_not_of(" \t\r") != std::string::npos)
             lines.emplace_back(line, row);
         ++line;
         start = end + 1;
@@ -80,7 +82,7 @@ LoadedTable read_table(const XmlNode& table,
     if (points.size() == 1 && lines.size() > 1) {
         std::string joined;
         for (const auto& l : lines)
-            joined += l.second + " ";
+            joined += l.second + "\n";
         lines = {{lines.front().first, joined}};
     }
     if (lines.empty())
@@ -91,22 +93,18 @@ LoadedTable read_table(const XmlNode& table,
                     std::to_string(lines.size()));
     std::vector<double> data;
     data.reserve(rows * columns);
+    ListSeparator separator = ListSeparator::unknown;
     for (const auto& [line, row] : lines) {
-        std::size_t count = 0, pos = 0;
-        while (true) {
-            const auto s = row.find_first_not_of(" \t\r,", pos);
-            if (s == std::string::npos)
-                break;
-            auto e = row.find_first_of(" \t\r,", s);
-            if (e == std::string::npos)
-                e = row.size();
-            const auto v = parse_number(std::string_view(row).substr(s, e - s));
+        std::size_t count = 0;
+        const auto e = split_number_list(row, separator, [&](std::string_view word, int at) {
+            const auto v = parse_number(word);
             if (!v)
-                throw LoadError(values.file(), line, values.path(), "'" + row.substr(s, e - s) + "' is not a number");
-            data.push_back(*v * u.scale + u.offset);
+                throw LoadError(values.file(), line + at, values.path(), "'" + std::string(word) + "' is not a number");
+            data.push_back(values.si_value(*v, u, word, value_default_unit, line + at));
             ++count;
-            pos = e;
-        }
+        });
+        if (e)
+            throw LoadError(values.file(), line + e->line, values.path(), e->message);
         if (count != columns)
             throw LoadError(values.file(), line, values.path(),
                             "ragged table: this row has " + std::to_string(count) + " values, expected " +

@@ -395,7 +395,11 @@ std::optional<Quantity> parse_quantity(std::string_view text, std::string* why)
     const auto unit = parse_unit(rest, why);
     if (!unit)
         return std::nullopt;
-    return Quantity{to_si(value, *unit), unit->dim};
+    const auto si = checked_si(value, *unit, std::string_view(first, static_cast<std::size_t>(ptr - first)),
+                               trim(rest), why);
+    if (!si)
+        return std::nullopt;
+    return Quantity{*si, unit->dim};
 }
 
 std::vector<std::string_view> known_unit_names()

@@ -84,6 +84,13 @@ std::optional<Unit> parse_unit(std::string_view text, std::string* why = nullptr
 constexpr double to_si(double value, const Unit& u) { return value * u.scale + u.offset; }
 constexpr double from_si(double si, const Unit& u) { return (si - u.offset) / u.scale; }
 
+// `value`, written as `number` in the unit named `unit_name`, in SI: the one conversion every reader of
+// a file makes. It refuses a result that is not finite ('1e308 slug') or that a nonzero value turned
+// subnormal or zero ('1e-310 mm'): such numbers overflow or lose all precision in the first products
+// and inverses of a step, and subnormals slow every operation on them. nullopt (with `why`) then.
+std::optional<double> checked_si(double value, const Unit& u, std::string_view number, std::string_view unit_name,
+                                 std::string* why);
+
 // "55 kt", "-3.2e4 N/m", "15 degC", "30000" (bare number: dimensionless). The unit may follow the
 // number directly ("55kt"). The number must be finite.
 struct Quantity {
