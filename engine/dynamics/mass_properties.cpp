@@ -23,6 +23,11 @@ std::string inertia_problem(const Mat3& inertia)
             << " kg*m2)";
         return msg.str();
     }
+    if (p.minCoeff() < min_principal_moment || p.maxCoeff() > max_principal_moment) {
+        msg << "inertia out of range: principal moments " << p[0] << ", " << p[1] << ", " << p[2]
+            << " kg*m2; each must lie within " << min_principal_moment << " … " << max_principal_moment << " kg*m2";
+        return msg.str();
+    }
     // Each principal moment is at most the sum of the other two; allow for rounding of a flat plate.
     const double tol = 1e-9 * p.sum();
     if (p[0] + p[1] < p[2] - tol) {
@@ -40,6 +45,11 @@ MassProperties read_mass_properties(const XmlNode& node)
     m.mass = total.quantity(dim::mass);
     if (!(m.mass > 0.0))
         total.fail("mass must be positive, got " + total.text());
+    if (m.mass < min_body_mass || m.mass > max_body_mass) {
+        std::ostringstream msg;
+        msg << "mass must lie within " << min_body_mass << " … " << max_body_mass << " kg, got " << m.mass << " kg";
+        total.fail(msg.str());
+    }
     if (auto cm = node.child("center_of_mass"))
         m.cm_bas = cm->vector3(dim::length);
 

@@ -13,6 +13,11 @@ struct Geodetic {
     double h;     // height above the ellipsoid along its normal [m]
 };
 
+// The heights a file may give (a start, a trim, the ground's elevation): the range in which the round
+// trip below is exact and the atmosphere means something. Outside it a value is a mistake.
+inline constexpr double min_file_height = -10e3;  // [m]
+inline constexpr double max_file_height = 1000e3; // [m]
+
 // Geodetic position -> ECEF position [m] (eq. 1.5-1.9). Works for a sphere (f = 0) too.
 Eigen::Vector3d geodetic_to_ecef(const Planet& planet, const Geodetic& g);
 

@@ -1,4 +1,5 @@
 #include "components/registry.h"
+#include "earth/geodetic.h"
 #include "script/scenario.h"
 #include "script/event_reader.h"
 #include "script/trim_reader.h"
@@ -57,8 +58,10 @@ InitialConditions read_initial(const XmlNode& node)
     if (std::abs(ic.position.lon) > 2.0 * std::numbers::pi + 1e-12)
         node.required_child("longitude").fail("longitude must lie within ±360°");
     // Below -10 km the geodetic solution and the atmosphere have no meaning for a flying vehicle.
-    if (ic.position.h < -10000.0)
+    if (ic.position.h < min_file_height)
         node.required_child("height").fail("height must be at least -10 km");
+    if (ic.position.h > max_file_height)
+        node.required_child("height").fail("height must be at most 1000 km");
 
     if (auto att = node.child("attitude")) {
         const auto unit = att->attribute("unit");
@@ -241,6 +244,9 @@ Scenario read_script(const std::filesystem::path& path, const Registry& registry
         if (auto ground = root.child("ground")) {
             if (ground->attribute("elevation"))
                 s.environment.ground.elevation = ground->attribute_quantity("elevation", dim::length);
+            const double elevation = s.environment.ground.elevation;
+            if (!(elevation >= min_file_height && elevation <= max_file_height))
+                ground->fail("elevation must lie within -10 km … 1000 km");
             if (ground->attribute("slope")) {
                 s.environment.ground.slope = ground->attribute_quantity("slope", dim::angle);
                 if (!(std::abs(s.environment.ground.slope) < 0.5))

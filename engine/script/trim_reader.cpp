@@ -1,5 +1,7 @@
 #include "script/trim_reader.h"
 
+#include "earth/geodetic.h"
+
 #include "xml/diagnostics.h"
 
 #include <cmath>
@@ -55,8 +57,10 @@ TrimTarget read_trim(const XmlNode& node, const Vehicle& vehicle)
     }
     if (node.attribute("height"))
         t.height = node.attribute_quantity("height", dim::length);
-    if (t.height && *t.height < -10000.0)
+    if (t.height && *t.height < min_file_height)
         node.fail("height must be at least -10 km");
+    if (t.height && *t.height > max_file_height)
+        node.fail("height must be at most 1000 km");
     if (node.attribute("heading"))
         t.heading = node.attribute_quantity("heading", dim::angle);
     if (t.mode == Mode::turn) {

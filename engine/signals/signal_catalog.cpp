@@ -25,7 +25,7 @@ std::size_t edit_distance(std::string_view a, std::string_view b)
 
 bool valid_name(std::string_view name)
 {
-    if (name.empty() || name.front() == '/' || name.back() == '/')
+    if (name.empty() || name.front() == '/' || name.back() == '/' || name.find("//") != std::string_view::npos)
         return false;
     return std::all_of(name.begin(), name.end(), [](char c) {
         return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '/' || c == '-' ||
@@ -39,7 +39,8 @@ SignalId SignalCatalog::add(SignalInfo info)
 {
     if (!valid_name(info.name))
         throw std::invalid_argument("signal name '" + info.name +
-                                    "' is not valid: use letters, digits and - _ . separated by /");
+                                    "' is not valid: use parts of letters, digits and - _ . separated by single '/', "
+                                    "with no empty part and no '/' at either end");
     if (index_.count(info.name))
         throw std::invalid_argument("signal '" + info.name + "' is defined twice");
     const auto id = static_cast<SignalId>(signals_.size());
