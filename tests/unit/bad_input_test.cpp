@@ -105,6 +105,19 @@ const BadInput k_cases[] = {
     {"output_without_columns", "script.xml", "script.xml", 19, "an <output> needs at least one <column"},
     {"header_with_comma", "script.xml", "script.xml", 21, "header 'height, ft' may not contain a comma"},
     {"duplicate_output_file", "script.xml", "script.xml", 24, "two outputs write 'out.csv'"},
+    {"condition_nested_too_deep", "script.xml", "script.xml", 16, "<event name=\"elevator\">: in condition '((((((((((((((((((((((((((((((((((((((((((((((((((((((((((((…': parentheses and 'not' nested more than 100 levels deep (the limit), at character 101"},
+    {"xml_nested_too_deep", "script.xml", "aircraft.xml", 4, "malformed XML: XML_ELEMENT_DEPTH_EXCEEDED: elements nested more than 98 levels deep"},
+    {"area_overflows_in_si", "script.xml", "aircraft.xml", 20, "<reference_area>: '1e303 km2' is out of range once converted to SI (m^2)"},
+    {"mass_overflows_in_si", "script.xml", "aircraft.xml", 6, "<total>: '1e308 slug' is out of range once converted to SI (kg)"},
+    {"mass_too_small", "script.xml", "aircraft.xml", 6, "<total>: mass must lie within 1e-06 … 1e+12 kg, got 1e-300 kg"},
+    {"inertia_too_small", "script.xml", "aircraft.xml", 8, "<inertia>: inertia out of range: principal moments 1e-300"},
+    {"elevation_overflows_in_si", "script.xml", "script.xml", 6, "<ground>: attribute 'elevation': '1e306 km' is out of range once converted to SI (m)"},
+    {"elevation_too_high", "script.xml", "script.xml", 6, "<ground>: elevation must lie within -10 km … 1000 km"},
+    {"text_after_child", "script.xml", "script.xml", 13, "<initial>: unexpected text 'stray': this element takes no text"},
+    {"input_name_empty_part", "script.xml", "aircraft.xml", 16, "signal name 'controls//elevator' is not valid"},
+    {"vector_mixed_separators", "script.xml", "script.xml", 11, "<velocity>: a space between '0' and '0' where the numbers before are separated by commas"},
+    {"utf16_file", "script.xml", "script.xml", 1, "malformed XML: the file is UTF-16 (little-endian) by its byte-order mark"},
+    {"nul_byte", "script.xml", "script.xml", 10, "malformed XML: a NUL byte at column 25"},
 };
 // clang-format on
 
