@@ -130,7 +130,12 @@ std::filesystem::path checkpoint_script(const std::filesystem::path& file)
 Checkpoint read_checkpoint(const std::filesystem::path& file, const Scenario& s, const Simulation& sim)
 {
     std::ifstream f = open_checkpoint(file);
-    RecordReader in(f, file.string());
+    return read_checkpoint(f, file.string(), s, sim);
+}
+
+Checkpoint read_checkpoint(std::istream& text, const std::string& name, const Scenario& s, const Simulation& sim)
+{
+    RecordReader in(text, name);
     Checkpoint c;
     header(in, c);
     if (c.fingerprint != scenario_fingerprint(s))

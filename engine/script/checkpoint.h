@@ -9,6 +9,8 @@
 #include "sim/simulation.h"
 
 #include <filesystem>
+#include <iosfwd>
+#include <string>
 
 namespace kestrel {
 
@@ -33,5 +35,8 @@ std::filesystem::path checkpoint_script(const std::filesystem::path& file);
 // Reads the whole checkpoint for `s`, flown by simulations like `sim`. Throws LoadError naming the
 // file, line and record that is wrong (including a fingerprint that is not this script's).
 Checkpoint read_checkpoint(const std::filesystem::path& file, const Scenario& s, const Simulation& sim);
+
+// The same, from text already open; `name` stands for the file in messages (the fuzz target's entry).
+Checkpoint read_checkpoint(std::istream& text, const std::string& name, const Scenario& s, const Simulation& sim);
 
 } // namespace kestrel
