@@ -24,28 +24,24 @@ std::string one_line(std::string text)
     return text.size() > 2000 ? text.substr(0, 2000) + "…" : text;
 }
 
+// The verdict of kestrel compare on the flight's output, with its reasons in the detail.
 void compare_flight(const BatchCompare& c, const std::filesystem::path& output, const std::string& reference,
                     FlightOutcome& o)
 {
     try {
         CompareOptions options;
         options.rules = c.rules;
-        const CompareReport r = compare_tables(read_csv(output.string()), read_csv(reference), options);
-        if (r.failed() > 0) {
-            std::string worst;
-            for (const auto& col : r.columns)
-                if (!col.passed)
-                    worst += (worst.empty() ? "" : ", ") + col.name;
-            o.compare = "fail";
-            o.status = FlightStatus::compare_failed;
-            o.detail = "out of tolerance against " + reference + ": " + worst;
-        } else if (r.passed() == 0) {
-            o.compare = "fail";
-            o.status = FlightStatus::compare_failed;
-            o.detail = "no column of " + reference + " has a tolerance: nothing was compared";
-        } else {
+        const CompareVerdict v = compare_tables(read_csv(output.string()), read_csv(reference), options).verdict();
+        if (v.passed) {
             o.compare = "pass";
+            return;
         }
+        std::string why;
+        for (const auto& reason : v.reasons)
+            why += (why.empty() ? "" : "; ") + reason;
+        o.compare = "fail";
+        o.status = FlightStatus::compare_failed;
+        o.detail = one_line("against " + reference + ": " + why);
     } catch (const std::exception& e) {
         o.compare = "fail";
         o.status = FlightStatus::compare_failed;

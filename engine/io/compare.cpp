@@ -19,6 +19,13 @@ std::string num17(double v)
     return buf;
 }
 
+std::string num6(double v)
+{
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.6g", v);
+    return buf;
+}
+
 // Wraps an angle difference in degrees into [-180, 180).
 double wrap180(double x)
 {
@@ -114,6 +121,36 @@ std::size_t CompareReport::failed() const
         std::count_if(columns.begin(), columns.end(), [](const ColumnResult& c) { return !c.passed; }));
 }
 
+CompareVerdict CompareReport::verdict() const
+{
+    CompareVerdict v;
+    if (failed() > 0) {
+        std::string names;
+        for (const ColumnResult& c : columns)
+            if (!c.passed)
+                names += (names.empty() ? "" : ", ") + c.name;
+        v.reasons.push_back("out of tolerance: " + names);
+    }
+    if (!span_covered() && !allow_partial)
+        v.reasons.push_back("the run covers t = " + num6(run_t_first) + " to " + num6(run_t_last) +
+                            " of the reference's t = " + num6(ref_t_first) + " to " + num6(ref_t_last) + ": " +
+                            std::to_string(ref_rows_skipped) + " of " + std::to_string(ref_rows_skipped + common_rows) +
+                            " reference rows not compared (--allow-partial accepts this)");
+    if (columns.empty())
+        v.reasons.push_back("no column is in both files");
+    else if (std::none_of(columns.begin(), columns.end(), [](const ColumnResult& c) { return c.tolerated(); }))
+        v.reasons.push_back("no column in both files has a tolerance: nothing was checked");
+    if (!unmatched_rules.empty()) {
+        std::string rules;
+        for (const UnmatchedRule& u : unmatched_rules)
+            rules += (rules.empty() ? "'" : ", '") + u.pattern + "' (" + u.origin + ")";
+        v.reasons.push_back(std::string(unmatched_rules.size() == 1 ? "a tolerance rule matches" : "tolerance rules match") +
+                            " no column in both files: " + rules);
+    }
+    v.passed = v.reasons.empty();
+    return v;
+}
+
 CompareReport compare_tables(const CsvTable& run, const CsvTable& ref, const CompareOptions& options)
 {
     const std::vector<double>& rt = time_column(run, options.time_column);
@@ -147,6 +184,11 @@ CompareReport compare_tables(const CsvTable& run, const CsvTable& ref, const Com
     report.ref_rows_skipped = ft.size() - samples.size();
     report.t_first = ft[samples.front().ref_row];
     report.t_last = ft[samples.back().ref_row];
+    report.run_t_first = rt.front();
+    report.run_t_last = rt.back();
+    report.ref_t_first = ft.front();
+    report.ref_t_last = ft.back();
+    report.allow_partial = options.allow_partial;
 
     // Columns in both files (REF order), and those in one only.
     std::vector<std::string> common;
@@ -221,8 +263,9 @@ CompareReport compare_tables(const CsvTable& run, const CsvTable& ref, const Com
                 missing = pattern;
         }
         if (!missing.empty()) {
-            report.unmatched_rules.push_back(rule.origin + ": warning: norm rule: '" + missing +
-                                             "' matches no column present in both files; rule skipped");
+            report.unmatched_rules.push_back({rule.origin, missing,
+                                              rule.origin + ": error: norm rule: '" + missing +
+                                                  "' matches no column present in both files"});
             continue;
         }
         rule_used[r] = true;
@@ -259,9 +302,10 @@ CompareReport compare_tables(const CsvTable& run, const CsvTable& ref, const Com
 
     for (std::size_t r = 0; r < options.rules.size(); ++r)
         if (!rule_used[r] && !options.rules[r].norm)
-            report.unmatched_rules.push_back(options.rules[r].origin + ": warning: rule '" +
-                                             options.rules[r].patterns.front() +
-                                             "' matches no column present in both files");
+            report.unmatched_rules.push_back({options.rules[r].origin, options.rules[r].patterns.front(),
+                                              options.rules[r].origin + ": error: rule '" +
+                                                  options.rules[r].patterns.front() +
+                                                  "' matches no column present in both files"});
     return report;
 }
 

@@ -21,6 +21,12 @@
 // max rel error <= rel). A column that no rule gives a tolerance is reported but never fails.
 // When several rules match a column, later rules override earlier ones field by field (abs, rel);
 // `angle` from any matching rule applies.
+//
+// The verdict (CompareReport::verdict, the one decision of compare, report and batch) passes only a
+// comparison that checked what it was asked to: RUN covers REF's time span (every REF row was compared:
+// with the time_slack clamp above, a REF end within round-off of RUN's counts as covered), unless
+// allow_partial; some column in both files has a tolerance; every rule matches a column in both files;
+// and every tolerance holds.
 #pragma once
 
 #include "io/csv_read.h"
@@ -40,6 +46,7 @@ struct CompareOptions {
     std::vector<ToleranceRule> rules;  // in order of precedence: later overrides earlier
     double rel_floor = 1e-3;           // fraction of a column's max |ref| used as the rel-error floor
     double time_slack = 1e-9;          // fraction of RUN's time span (at least 1 time unit) clamped
+    bool allow_partial = false;        // a RUN that covers only part of REF's time span may pass
 };
 
 struct ColumnResult {
@@ -58,18 +65,37 @@ struct ColumnResult {
     bool tolerated() const { return abs_tol.has_value() || rel_tol.has_value(); }
 };
 
+// A rule that matched no column present in both files.
+struct UnmatchedRule {
+    std::string origin;   // ToleranceRule::origin
+    std::string pattern;  // the pattern that matched nothing (for a norm rule, its first such member)
+    std::string message;  // "ORIGIN: error: ...", a located message
+};
+
+struct CompareVerdict {
+    bool passed = true;
+    std::vector<std::string> reasons;  // why not, one sentence each, in a fixed order; empty when passed
+};
+
 struct CompareReport {
     std::vector<ColumnResult> columns;      // plain columns in REF header order, then norm results
     std::vector<std::string> run_only;      // columns only in RUN (time column excluded)
     std::vector<std::string> ref_only;      // columns only in REF
-    std::vector<std::string> unmatched_rules;  // one warning message per rule that matched nothing
+    std::vector<UnmatchedRule> unmatched_rules;
     std::size_t common_rows = 0;            // REF rows compared
     std::size_t ref_rows_skipped = 0;       // REF rows outside RUN's time span
     double t_first = 0.0;                   // first and last compared REF time
     double t_last = 0.0;
+    double run_t_first = 0.0;               // RUN's and REF's whole time spans
+    double run_t_last = 0.0;
+    double ref_t_first = 0.0;
+    double ref_t_last = 0.0;
+    bool allow_partial = false;             // CompareOptions::allow_partial
 
     std::size_t passed() const;  // tolerated columns within tolerance
     std::size_t failed() const;  // tolerated columns out of tolerance
+    bool span_covered() const { return ref_rows_skipped == 0; }
+    CompareVerdict verdict() const;
 };
 
 // Compares `run` against `ref`. Throws std::runtime_error for a missing time column, a time column
@@ -77,9 +103,8 @@ struct CompareReport {
 CompareReport compare_tables(const CsvTable& run, const CsvTable& ref, const CompareOptions& options);
 
 // The command `kestrel compare RUN.csv REF.csv [options]`; `args` are the arguments after "compare".
-// Prints the report to `out`, warnings and errors to `err`. Returns 0 when every tolerated column is
-// within tolerance, 1 when one is not (or, with --strict, when a rule matched no column), 2 for a
-// usage, file or data error. `--help` prints the usage to `out` and returns 0.
+// Prints the report and its verdict to `out`, errors to `err`. Returns 0 when the verdict passes, 1
+// when it does not, 2 for a usage, file or data error. `--help` prints the usage to `out` and returns 0.
 int compare_main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
 // The usage text printed by `kestrel compare --help`.

@@ -28,19 +28,21 @@ std::string tolerance_cell(const ColumnResult& c)
     return s.empty() ? "none" : escape_markup(s);
 }
 
-// The table of one REF's comparison, with its verdict.
-std::string compare_section(const CsvTable& run, const CsvTable& ref, const CompareReport& r)
+// The table of one REF's comparison, with its verdict and the reasons for a FAIL.
+std::string compare_section(const CsvTable& run, const CsvTable& ref, const CompareReport& r, const CompareVerdict& v)
 {
     std::string s = "<h2>" + escape_markup(file_name(run.path)) + " against " + escape_markup(file_name(ref.path)) +
-                    " <span class=\"verdict " + (r.failed() == 0 ? "pass\">PASS" : "fail\">FAIL") + "</span></h2>\n";
+                    " <span class=\"verdict " + (v.passed ? "pass\">PASS" : "fail\">FAIL") + "</span></h2>\n";
+    for (const auto& reason : v.reasons)
+        s += "<p class=\"note\">FAIL: " + escape_markup(reason) + ".</p>\n";
     s += "<p class=\"note\">" + std::to_string(r.common_rows) + " common times, t = " + cell_number(r.t_first, "%.6g") +
          " to " + cell_number(r.t_last, "%.6g") + "; " + std::to_string(r.passed()) + " within tolerance, " +
          std::to_string(r.failed()) + " failed";
     if (r.ref_rows_skipped > 0)
         s += "; " + std::to_string(r.ref_rows_skipped) + " reference rows outside the run's time span skipped";
     s += ".</p>\n";
-    for (const auto& w : r.unmatched_rules)
-        s += "<p class=\"note\">" + escape_markup(w) + "</p>\n";
+    for (const auto& u : r.unmatched_rules)
+        s += "<p class=\"note\">" + escape_markup(u.message) + "</p>\n";
     s += "<table class=\"errors\">\n<tr><th>column</th><th>max abs error</th><th>at time</th><th>max rel error</th>"
          "<th>at time</th><th>tolerance</th><th>result</th></tr>\n";
     for (const ColumnResult& c : r.columns) {
@@ -143,14 +145,15 @@ Report make_report(const CsvTable& run, const std::vector<CsvTable>& refs, Repor
     std::string sections;
     for (const auto& ref : refs) {
         const CompareReport r = compare_tables(run, ref, options.compare);
+        const CompareVerdict v = r.verdict();
         report.failed += r.failed();
-        sections += compare_section(run, ref, r);
+        report.passed = report.passed && v.passed;
+        sections += compare_section(run, ref, r, v);
     }
-    report.passed = report.failed == 0;
     if (report.compared)
         body += std::string("<p>Overall: <span class=\"verdict overall ") +
                 (report.passed ? "pass\">PASS" : "fail\">FAIL") + "</span> <span class=\"note\">(" +
-                std::to_string(report.failed) + " tolerated column(s) out of tolerance, as kestrel compare decides)</span></p>\n";
+                std::to_string(report.failed) + " tolerated column(s) out of tolerance; PASS or FAIL as kestrel compare decides)</span></p>\n";
     body += sections;
 
     std::vector<const CsvTable*> tables{&run};

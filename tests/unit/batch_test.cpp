@@ -156,7 +156,7 @@ TEST_CASE("each flight is compared with its reference under the batch's toleranc
     const auto rows = lines(run_batch_file(w.batch, w.dir.path / "out", 2).summary);
     REQUIRE(rows.size() == 3);
     CHECK(std::regex_search(rows[1], std::regex(",ok,.*,pass,$")));
-    CHECK(std::regex_search(rows[2], std::regex(",compare_failed,.*,fail,out of tolerance against .*bad.csv: vd")));
+    CHECK(std::regex_search(rows[2], std::regex(",compare_failed,.*,fail,against .*bad.csv: out of tolerance: vd$")));
 }
 
 TEST_CASE("an interrupt before the first flight leaves nothing flown and says so", "[batch]")

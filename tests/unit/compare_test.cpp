@@ -323,9 +323,9 @@ TEST_CASE("compare_main exits 0 within tolerance, 1 when a tolerance is broken, 
     CHECK(run_main({run, ref, "--abs", "eiPosition_ft_X=0.01", "--only-tolerated"}, &out) == 1);
     CHECK(out.find("eiPosition_ft_Y") == std::string::npos);
 
-    // A rule matching nothing: a warning, a failure only with --strict.
-    CHECK(run_main({run, ref, "--abs", "nothing_*=1"}, &out, &err) == 0);
-    CHECK(err.find("--abs nothing_*=1: warning: rule 'nothing_*' matches no column present in both files") !=
+    // A rule matching nothing is a failure (it was one only with --strict, which is still accepted).
+    CHECK(run_main({run, ref, "--abs", "nothing_*=1"}, &out, &err) == 1);
+    CHECK(err.find("--abs nothing_*=1: error: rule 'nothing_*' matches no column present in both files") !=
           std::string::npos);
     CHECK(run_main({run, ref, "--abs", "nothing_*=1", "--strict"}) == 1);
     CHECK(run_main({run, ref, "--abs", "only_ref=1", "--strict"}) == 1);

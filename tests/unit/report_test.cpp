@@ -204,7 +204,7 @@ TEST_CASE("report: a 100 000-row run gives a small report whose plot still reach
     spiked.columns[1][70000] = 1e6;
     const Report report = make_report(run, {spiked}, {});
     CHECK(report.html.size() < 500000);
-    CHECK(report.passed);  // no tolerance given: nothing fails
+    CHECK_FALSE(report.passed);  // no tolerance given: nothing was checked, which kestrel compare does not pass
     // The spike sets the y range: the top tick is at least 1e6.
     CHECK(report.html.find(">1000000</text>") != std::string::npos);
 }

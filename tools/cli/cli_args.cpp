@@ -77,6 +77,9 @@ bool read_compare_option(ArgReader& r, CompareOptions& options)
         if (ec != std::errc() || end != v.data() + v.size() || !(x >= 0.0) || !std::isfinite(x))
             throw UsageError("--rel-floor: expected a finite number >= 0, got '" + v + "'");
         options.rel_floor = x;
+    } else if (arg == "--allow-partial") {
+        r.no_value();
+        options.allow_partial = true;
     } else {
         return false;
     }

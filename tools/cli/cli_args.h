@@ -43,7 +43,7 @@ private:
 };
 
 // The options of kestrel compare that decide a comparison: --abs, --rel, --angle, --tolerances, --time,
-// --rel-floor. True when `r.arg()` is one of them (its value read into `options`).
+// --rel-floor, --allow-partial. True when `r.arg()` is one of them (its value read into `options`).
 bool read_compare_option(ArgReader& r, CompareOptions& options);
 
 } // namespace kestrel

@@ -15,7 +15,6 @@ namespace kestrel {
 
 namespace {
 
-
 std::string format(const char* fmt, double v)
 {
     char buf[64];
@@ -27,7 +26,6 @@ struct Parsed {
     std::vector<std::string> files;
     CompareOptions options;
     bool only_tolerated = false;
-    bool strict = false;
     bool help = false;
 };
 
@@ -44,8 +42,7 @@ Parsed parse_args(const std::vector<std::string>& args)
             r.no_value();
             p.only_tolerated = true;
         } else if (r.arg() == "--strict") {
-            r.no_value();
-            p.strict = true;
+            r.no_value();  // what it asked for is now always so; scripts that pass it keep working
         } else if (r.is_option()) {
             throw UsageError("unknown option '" + r.given() + "'");
         } else {
@@ -117,6 +114,11 @@ void print_report(const CompareReport& report, const Parsed& p, std::ostream& ou
     }
     out << "compare: " << rows.size() << " columns, " << report.passed() << " within tolerance, " << report.failed()
         << " failed\n";
+    const CompareVerdict verdict = report.verdict();
+    if (verdict.passed)
+        out << "compare: PASS\n";
+    for (const std::string& reason : verdict.reasons)
+        out << "compare: FAIL: " << reason << '\n';
 }
 
 } // namespace
@@ -126,7 +128,7 @@ const char* compare_usage()
     return "usage: kestrel compare RUN.csv REF.csv [options]\n"
            "\n"
            "Compares RUN (e.g. engine output) with REF (e.g. a NASA check-case trajectory). RUN is linearly\n"
-           "interpolated onto REF's times; only REF rows inside RUN's time span are compared. Every column\n"
+           "interpolated onto REF's times; REF rows outside RUN's time span are not compared. Every column\n"
            "present in both files (matched by header text) is reported with its worst absolute error, the\n"
            "time of that error, and its worst relative error |d| / max(|ref|, floor), where floor is\n"
            "--rel-floor (default 1e-3) times the column's largest |ref|.\n"
@@ -140,14 +142,18 @@ const char* compare_usage()
            "                       norm COL... [abs=TOL] [rel=TOL] [angle]   (error norm of several columns)\n"
            "  --time NAME        the time column (default: time)\n"
            "  --rel-floor X      relative-error floor as a fraction of a column's max |ref| (default 1e-3)\n"
+           "  --allow-partial    RUN may cover only part of REF's time span (the rows outside are skipped)\n"
            "  --only-tolerated   print only columns that have a tolerance\n"
-           "  --strict           a rule that matches no column in both files is a failure\n"
+           "  --strict           accepted and no longer needed: a rule that matches no column always fails\n"
            "  --help             this text\n"
            "\n"
            "A column passes when its max abs error <= abs or its max rel error <= rel (only the tolerances\n"
            "given count); a column without a tolerance is reported but never fails. Later rules override\n"
-           "earlier ones. Exit status: 0 all within tolerance, 1 a tolerance broken, 2 usage, file or\n"
-           "data error.\n";
+           "earlier ones. The comparison passes when every tolerance holds and it checked what it was asked\n"
+           "to: RUN covers REF's time span (a REF end within round-off, 1e-9 of RUN's span, counts), unless\n"
+           "--allow-partial; some column in both files has a tolerance; every rule matches a column in both\n"
+           "files. Otherwise it prints each reason as 'compare: FAIL: ...'.\n"
+           "Exit status: 0 pass, 1 fail, 2 usage, file or data error.\n";
 }
 
 int compare_main(const std::vector<std::string>& args, std::ostream& out, std::ostream& err)
@@ -176,14 +182,10 @@ int compare_main(const std::vector<std::string>& args, std::ostream& out, std::o
         err << e.what() << '\n';
         return 2;
     }
-    for (const std::string& warning : report.unmatched_rules)
-        err << warning << '\n';
+    for (const UnmatchedRule& rule : report.unmatched_rules)
+        err << rule.message << '\n';
     print_report(report, parsed, out);
-    if (parsed.strict && !report.unmatched_rules.empty())
-        out << "compare: " << report.unmatched_rules.size()
-            << " rule(s) matched no column present in both files (--strict)\n";
-    const bool failed = report.failed() > 0 || (parsed.strict && !report.unmatched_rules.empty());
-    return failed ? 1 : 0;
+    return report.verdict().passed ? 0 : 1;
 }
 
 } // namespace kestrel
