@@ -89,7 +89,7 @@ std::vector<std::string> lines(const std::string& text)
 
 } // namespace
 
-TEST_CASE("kestrel compare fails a run that covers 10 of 301 reference rows; --allow-partial accepts it", "[compare]")
+TEST_CASE("kestrel compare fails a run that covers 10 of 301 reference rows, and --allow-partial accepts it", "[compare]")
 {
     const test::TempDir dir("verdict");
     const std::string ref = dir.write("ref.csv", table("a", 301)).string();
@@ -139,7 +139,7 @@ TEST_CASE("kestrel compare fails when no column is in both files, or none of the
     CHECK(compare({ref, ref, "--abs", "a=0"}).rc == 0);
 }
 
-TEST_CASE("kestrel compare fails when a tolerance rule names no column (a typo); --strict is still accepted", "[compare]")
+TEST_CASE("kestrel compare fails when a tolerance rule names no column (a typo), and --strict is still accepted", "[compare]")
 {
     const test::TempDir dir("verdict");
     const std::string ref = dir.write("ref.csv", table("eiPosition_ft_X,eiPosition_ft_Y", 11)).string();
