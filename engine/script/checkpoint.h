@@ -10,6 +10,7 @@
 #include "sim/simulation.h"
 
 #include <filesystem>
+#include <iosfwd>
 #include <string>
 
 namespace kestrel {
@@ -38,6 +39,8 @@ std::filesystem::path checkpoint_script(const std::filesystem::path& file);
 // file, line and record that is wrong: damaged (a checksum), of another format version, of another
 // script (the fingerprint), or not consistent with itself or the script (time, steps, events, outputs).
 Checkpoint read_checkpoint(const std::filesystem::path& file, const Scenario& s, const Simulation& sim);
+// The same, from text already open; `name` stands for the file in messages (the fuzz target's entry).
+Checkpoint read_checkpoint(std::istream& text, const std::string& name, const Scenario& s, const Simulation& sim);
 
 // What a checkpoint written to `file` during the run of `s` into `out_dir` would overwrite: "the
 // script …", "the aircraft …", "the output …" (or its partial file), "a folder"; empty if nothing.
