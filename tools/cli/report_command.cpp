@@ -39,6 +39,7 @@ constexpr const char* usage_text =
     "  --rel COL=TOL        relative tolerance\n"
     "  --angle COL          COL is in degrees: differences wrapped into [-180, 180)\n"
     "  --rel-floor X        relative-error floor, as kestrel compare takes it (default 1e-3)\n"
+    "  --allow-partial      a run that covers only part of a reference's span may pass, as in compare\n"
     "  --time COL           the time column (default: time)\n"
     "  --title TEXT         the page's title\n"
     "  --x PARAM            batch summary: the parameter on the x axis (default: the first)\n"
@@ -141,8 +142,8 @@ int command_report(const std::vector<std::string>& args)
         const kestrel::Report report = kestrel::make_report(run, refs, a.report);
         kestrel::write_atomic(a.out, report.html);
         if (report.compared)
-            std::cout << "report: " << (report.passed ? "PASS" : "FAIL") << ", " << report.failed
-                      << " tolerated column(s) out of tolerance; wrote " << a.out << "\n";
+            std::cout << "report: " << (report.passed ? "PASS" : "FAIL (the page lists the reasons)") << ", "
+                      << report.failed << " tolerated column(s) out of tolerance; wrote " << a.out << "\n";
         else
             std::cout << "report: no reference; wrote " << a.out << "\n";
         return 0;
