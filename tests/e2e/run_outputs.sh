@@ -90,6 +90,18 @@ for sig in INT TERM HUP; do
     whole_rows "sig$sig"/c172_cruise.partial.csv || fail "SIG$sig: the partial output ends in half a row"
 done
 
+# A long run on a terminal shows how far it has got (under script(1), which gives it one).
+script -qec "timeout -s INT 4 $kestrel run $src/scripts/c172/cruise.xml --set 'script/run@end=20000 s' --out tty" tty.log >/dev/null 2>&1 || true
+grep -aq "t = [0-9.]* s of 20000.000 s (" tty.log || fail "no progress line on a terminal: $(tr '\r' '\n' <tty.log | tail -3)"
+
+# A resumed checkpoint is an input: an output named like it is refused.
+"$kestrel" run "$sphere" --out ck --save-at 1 ck/atmos_01.csv >/dev/null 2>&1 && fail "a checkpoint over an output was accepted" || true
+"$kestrel" run "$sphere" --out ck --save-at 1 ck.kcp >/dev/null 2>&1 || fail "the checkpoint run failed"
+cp ck.kcp ck/atmos_01.csv
+status=0
+"$kestrel" run --resume ck/atmos_01.csv --out ck >ck.log 2>&1 || status=$?
+[ "$status" = 2 ] && grep -q "is the checkpoint being resumed" ck.log || fail "output over the resumed checkpoint: exit $status: $(cat ck.log)"
+
 # A full stdout is a failure, not exit 0.
 status=0
 "$kestrel" run "$sphere" --out stdout >/dev/full 2>stdout.log || status=$?

@@ -6,6 +6,7 @@
 
 #include "script/checkpoint.h"
 #include "components/registry.h"
+#include "io/csv_writer.h"
 #include "script/runner.h"
 #include "xml/document.h"
 #include "xml/error.h"
@@ -193,6 +194,17 @@ int command_run(const std::vector<std::string>& args)
     }
     for (const auto& note : scenario->notes)
         std::cerr << note << "\n";
+    // The checkpoint being resumed is an input too: no output may overwrite it.
+    for (const auto& o : scenario->outputs) {
+        std::error_code ec;
+        const auto path = out_dir / o.file;
+        if (!resume_file.empty() && (std::filesystem::equivalent(path, resume_file, ec) ||
+                                     std::filesystem::equivalent(kestrel::CsvWriter::partial_path(path), resume_file, ec))) {
+            std::cerr << "kestrel run: the output " << path.string() << " is the checkpoint being resumed, "
+                      << resume_file.string() << "; give another --out\n";
+            return 2;
+        }
+    }
     if (options.save_at) {
         const double from = options.resume ? checkpoint.time : scenario->start_time;
         if (*options.save_at < from || *options.save_at > scenario->end_time()) {
