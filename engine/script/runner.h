@@ -57,7 +57,10 @@ struct RunResult {
 };
 
 // Runs `scenario`, writing its outputs under `out_dir`, and logs events to `log` (may be null).
-// `sim` is reset here; after the call it holds the final state.
+// `sim` is reset here; after the call it holds the final state. The run holds `out_dir`'s lock
+// (io/output_lock.h) throughout: simulations flown side by side, in threads or processes, each need a
+// folder of their own, and a second run into a held folder throws std::runtime_error at once. So does
+// an output that would go through a symbolic link below `out_dir` or overwrite the script or aircraft.
 RunResult run_scenario(const Scenario& scenario, Simulation& sim, const std::filesystem::path& out_dir,
                        std::ostream* log, const RunOptions& options = {});
 
