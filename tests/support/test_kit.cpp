@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <sstream>
 #include <iterator>
 #include <stdexcept>
 #include <vector>
@@ -26,6 +27,15 @@ TempDir::~TempDir()
 {
     std::error_code ec;
     std::filesystem::remove_all(path, ec);
+}
+
+std::vector<std::string> lines_of(const std::string& text)
+{
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);)
+        out.push_back(line);
+    return out;
 }
 
 std::string read_file(const std::filesystem::path& path)

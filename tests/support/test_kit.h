@@ -12,6 +12,7 @@
 #include <initializer_list>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace kestrel::test {
 
@@ -32,6 +33,9 @@ public:
 
 // A file's bytes, all of them (empty when it cannot be read).
 std::string read_file(const std::filesystem::path& path);
+
+// The lines of `text`, without their line breaks.
+std::vector<std::string> lines_of(const std::string& text);
 
 // The file name load errors of a text give (LoadError::file).
 inline const std::string inline_name = "inline.xml";

@@ -27,15 +27,6 @@ const std::string sweep_batch = R"(<batch name="drops">
 </batch>
 )";
 
-std::vector<std::string> lines(const std::string& text)
-{
-    std::vector<std::string> out;
-    std::istringstream in(text);
-    for (std::string l; std::getline(in, l);)
-        out.push_back(l);
-    return out;
-}
-
 } // namespace
 
 TEST_CASE("a sweep flies its grid (first parameter slowest) and two threads give the serial summary byte for byte",
@@ -45,7 +36,7 @@ TEST_CASE("a sweep flies its grid (first parameter slowest) and two threads give
     const auto serial = run_batch_file(w.batch, w.dir.path / "serial", 1);
     const auto threaded = run_batch_file(w.batch, w.dir.path / "threaded", 2);
     CHECK(serial.summary == threaded.summary);
-    const auto rows = lines(serial.summary);
+    const auto rows = lines_of(serial.summary);
     REQUIRE(rows.size() == 9);
     CHECK(rows[0] == "index,script,height [m],mass [kg],status,steps,time [s],end position/height [m],"
                      "max fastest descent [m/s],compare,detail");
@@ -129,7 +120,7 @@ TEST_CASE("a failing flight is a summary row, the others fly, and the statuses n
 )");
     w.dir.write("short.xml", drop_script("0.5 s"));
     const auto run = run_batch_file(w.batch, w.dir.path / "out", 2);
-    const auto rows = lines(run.summary);
+    const auto rows = lines_of(run.summary);
     REQUIRE(rows.size() == 4);
     CHECK(rows[1].rfind("0,drop.xml,ok,200,2,", 0) == 0);
     CHECK(std::regex_search(rows[2], std::regex("^1,missing.xml,load_error,0,,,.*missing.xml.*no such file")));
@@ -153,7 +144,7 @@ TEST_CASE("each flight is compared with its reference under the batch's toleranc
     const auto last = bad.rfind(',');
     bad.insert(last + 1, "1");
     w.dir.write("ref/bad.csv", bad);
-    const auto rows = lines(run_batch_file(w.batch, w.dir.path / "out", 2).summary);
+    const auto rows = lines_of(run_batch_file(w.batch, w.dir.path / "out", 2).summary);
     REQUIRE(rows.size() == 3);
     CHECK(std::regex_search(rows[1], std::regex(",ok,.*,pass,$")));
     CHECK(std::regex_search(rows[2], std::regex(",compare_failed,.*,fail,against .*bad.csv: out of tolerance: vd$")));
@@ -165,7 +156,7 @@ TEST_CASE("an interrupt before the first flight leaves nothing flown and says so
     std::atomic<bool> stop{true};
     const auto run = run_batch_file(w.batch, w.dir.path / "out", 2, {}, &stop);
     CHECK(run.result.interrupted);
-    CHECK(lines(run.summary).size() == 1);
+    CHECK(lines_of(run.summary).size() == 1);
 }
 
 TEST_CASE("an interrupt in a flight ends it as interrupted with its outputs kept partial", "[batch]")

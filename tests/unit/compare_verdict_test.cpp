@@ -70,23 +70,6 @@ bool report_passes(const std::string& run, const std::string& ref, const std::ve
     return make_report(read_csv(run), {read_csv(ref)}, options).passed;
 }
 
-std::string read_file(const std::filesystem::path& p)
-{
-    std::ifstream in(p);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-std::vector<std::string> lines(const std::string& text)
-{
-    std::vector<std::string> out;
-    std::istringstream in(text);
-    for (std::string line; std::getline(in, line);)
-        out.push_back(line);
-    return out;
-}
-
 } // namespace
 
 TEST_CASE("kestrel compare fails a run that covers 10 of 301 reference rows, and --allow-partial accepts it", "[compare]")
@@ -200,15 +183,15 @@ TEST_CASE("kestrel batch fails a flight's compare as kestrel compare does: a par
     REQUIRE(run_scenario(load_scenario(w.dir.path / "drop.xml"), w.dir.path / "ref", nullptr).ok);
     std::filesystem::rename(w.dir.path / "ref/drop.csv", w.dir.path / "ref/good.csv");
     // The reference goes on a second after the flight's end: the flight covers only part of it.
-    w.dir.write("ref/longer.csv", read_file(w.dir.path / "ref/good.csv") + "3,0,0\n");
-    auto rows = lines(test::run_batch_file(w.batch, w.dir.path / "out", 2).summary);
+    w.dir.write("ref/longer.csv", test::read_file(w.dir.path / "ref/good.csv") + "3,0,0\n");
+    auto rows = test::lines_of(test::run_batch_file(w.batch, w.dir.path / "out", 2).summary);
     REQUIRE(rows.size() == 3);
     CHECK(std::regex_search(rows[1], std::regex(",ok,.*,pass,$")));
     CHECK(std::regex_search(rows[2], std::regex(",compare_failed,.*,fail,against .*longer.csv: the run covers t = 0 "
                                                 "to 2 of the reference's t = 0 to 3")));
 
     w.dir.write("drop.tol", "h abs=0.01\nvd abs=0.01\nhh abs=1\n");
-    rows = lines(test::run_batch_file(w.batch, w.dir.path / "out2", 2).summary);
+    rows = test::lines_of(test::run_batch_file(w.batch, w.dir.path / "out2", 2).summary);
     REQUIRE(rows.size() == 3);
     CHECK(std::regex_search(rows[1], std::regex(",compare_failed,.*,fail,against .*good.csv: a tolerance rule "
                                                 "matches no column in both files: 'hh' \\(.*drop.tol:3\\)")));
