@@ -94,7 +94,10 @@ LoadedTable read_table(const XmlNode& table,
     std::vector<double> data;
     data.reserve(rows * columns);
     ListSeparator separator = ListSeparator::unknown;
-    for (const auto& [line, row] : lines) {
+    for (const auto& entry : lines) {
+        // Not a structured binding: C++20 lets a lambda capture one, clang 14 (the fuzz build) does not.
+        const int line = entry.first;
+        const auto& row = entry.second;
         std::size_t count = 0;
         const auto e = split_number_list(row, separator, [&](std::string_view word, int at) {
             const auto v = parse_number(word);
