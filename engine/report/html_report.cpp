@@ -103,12 +103,12 @@ PlotSpec table_plot(const std::vector<const CsvTable*>& tables, const std::strin
         const bool same = std::all_of(y.begin(), y.end(), [&](const std::string& h) { return column_label(h).unit == unit; });
         spec.y_title = same && !unit.empty() ? "[" + unit + "]" : "value";
     }
-    std::vector<std::string> names;
+    // Files are named by their base names, or by their paths where two base names are the same.
+    std::vector<std::string> bases, names;
     for (const CsvTable* t : tables)
-        names.push_back(file_name(t->path));
+        bases.push_back(file_name(t->path));
     for (std::size_t i = 0; i < tables.size(); ++i)
-        if (std::count(names.begin(), names.end(), names[i]) > 1)
-            names[i] = tables[i]->path;
+        names.push_back(std::count(bases.begin(), bases.end(), bases[i]) > 1 ? tables[i]->path : bases[i]);
     for (std::size_t i = 0; i < tables.size(); ++i) {
         const CsvTable& t = *tables[i];
         const std::size_t xc = require_column(t.header, x, "--x", t.path);

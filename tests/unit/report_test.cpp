@@ -353,3 +353,15 @@ TEST_CASE("report: kestrel report writes a batch summary's page, and exits 2 for
     CHECK(kestrel_cli(dir, "report " + q(run) + " " + q(run) + " --rel 'height*=1e-9' -o " + q(page)).first == 0);
     CHECK(test::read_file(page).find("verdict overall pass\">PASS") != std::string::npos);
 }
+
+TEST_CASE("report: files with the same base name are told apart in the legend by their paths", "[report]")
+{
+    const CsvTable a = parse_csv("time,h\n0,1\n1,2\n", "a/out.csv");
+    const CsvTable b = parse_csv("time,h\n0,1\n1,3\n", "b/out.csv");
+    const CsvTable c = parse_csv("time,h\n0,1\n1,4\n", "ref.csv");
+    const PlotSpec spec = table_plot({&a, &b, &c}, "time", {"h"}, "h");
+    REQUIRE(spec.series.size() == 3);
+    CHECK(spec.series[0].label == "a/out.csv");
+    CHECK(spec.series[1].label == "b/out.csv");
+    CHECK(spec.series[2].label == "ref.csv");
+}
