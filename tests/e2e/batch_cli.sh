@@ -36,6 +36,13 @@ done
 "$kestrel" batch merge sharded/shard-1-of-3 sharded/shard-2-of-3 sharded/shard-3-of-3 -o merged.csv >/dev/null
 cmp merged.csv whole/summary.csv || fail "the merged shards differ from the whole sweep"
 
+# More shards than flights: the empty ones still write their (empty) summaries, and all 20 merge.
+for k in $(seq 1 20); do
+    "$kestrel" batch "$sweep" -j 1 --quiet --out many --shard "$k/20" >/dev/null 2>&1 || [ $? = 3 ] || fail "shard $k/20"
+done
+"$kestrel" batch merge $(seq -f 'many/shard-%g-of-20' 1 20) -o many.csv >/dev/null
+cmp many.csv whole/summary.csv || fail "20 shards of 12 flights do not merge into the whole sweep"
+
 for bad in 4/3 0/3 3 a/b; do
     status=0
     "$kestrel" batch "$sweep" --shard "$bad" >bad.log 2>&1 || status=$?

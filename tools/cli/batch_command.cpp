@@ -184,12 +184,6 @@ int command_batch(const std::vector<std::string>& given)
             spec = kestrel::read_batch(files[0]);
         else
             spec = kestrel::batch_of_scripts(files);
-        const std::uint64_t count = spec.count();
-        if (options.shard.first(count) == options.shard.end(count)) {
-            std::cerr << "kestrel batch: shard " << options.shard.k << "/" << options.shard.n << " of " << count
-                      << " flights holds none\n";
-            return 2;
-        }
         vehicles.emplace(registry, kestrel::keep_vehicles(spec));
         kestrel::check_batch(spec, registry, *vehicles, options.shard);
     } catch (const kestrel::LoadError& e) {
