@@ -8,12 +8,6 @@
 namespace kestrel {
 namespace {
 
-std::string shortest(double v)
-{
-    char buf[format_double_room];
-    return std::string(buf, format_double(buf, v));
-}
-
 std::string replace_all(std::string text, const std::string& what, const std::string& with)
 {
     for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + with.size()))
@@ -56,7 +50,7 @@ PlannedFlight plan_flight(const BatchSpec& spec, std::uint64_t index)
     } else if (g.kind == BatchGroup::Kind::dispersion) {
         for (std::size_t p = 0; p < g.parameters.size(); ++p) {
             Random rng(g.seed, local, p);
-            values[p] = shortest(draw(*g.parameters[p].distribution, rng));
+            values[p] = format_double(draw(*g.parameters[p].distribution, rng));
         }
     }
     for (std::size_t p = 0; p < g.parameters.size(); ++p) {

@@ -17,12 +17,6 @@ namespace {
 // The most flights one batch may make: a summary row each, and the plan holds them all.
 constexpr std::uint64_t max_flights = 10'000'000;
 
-std::string shortest(double v)
-{
-    char buf[format_double_room];
-    return std::string(buf, format_double(buf, v));
-}
-
 double number_attribute(const XmlNode& n, const char* name)
 {
     const std::string text = n.required_attribute(name);
@@ -80,12 +74,12 @@ std::vector<std::string> sweep_values(const XmlNode& p)
     if (!(step > 0.0))
         p.fail("step must be positive");
     if (to < from)
-        p.fail("an empty sweep: to (" + shortest(to) + ") is below from (" + shortest(from) + ")");
+        p.fail("an empty sweep: to (" + format_double(to) + ") is below from (" + format_double(from) + ")");
     const double n = std::floor((to - from) / step * (1.0 + 1e-12) + 1e-9);
     if (n + 1.0 > static_cast<double>(max_flights))
         p.fail("the sweep has more than " + std::to_string(max_flights) + " values");
     for (double k = 0.0; k <= n; k += 1.0)
-        values.push_back(shortest(from + k * step));
+        values.push_back(format_double(from + k * step));
     return values;
 }
 

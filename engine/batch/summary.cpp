@@ -23,12 +23,6 @@ std::string field(const std::string& text)
     return out + "\"";
 }
 
-std::string number(double v)
-{
-    char buf[format_double_room];
-    return std::string(buf, format_double(buf, v));
-}
-
 std::uint64_t fnv1a(std::uint64_t h, const std::string& bytes)
 {
     for (unsigned char c : bytes) {
@@ -114,9 +108,9 @@ std::string summary_rows(const BatchSpec& spec, const BatchResult& result)
         for (const auto& p : plan.parameters)
             row += "," + p;
         row += std::string(",") + status_name(o.status) + "," + std::to_string(o.steps) + "," +
-               (o.status == FlightStatus::load_error ? "" : number(o.time));
+               (o.status == FlightStatus::load_error ? "" : format_double(o.time));
         for (std::size_t v = 0; v < spec.values.size(); ++v)
-            row += "," + (v < o.values.size() ? number(o.values[v]) : std::string());
+            row += "," + (v < o.values.size() ? format_double(o.values[v]) : std::string());
         rows += row + "," + o.compare + "," + field(o.detail) + "\n";
     }
     return rows;

@@ -309,4 +309,10 @@ char* format_double(char* out, double v)
     return write_decimal(out, dec, bits);
 }
 
+std::string format_double(double v)
+{
+    char buf[format_double_room];
+    return std::string(buf, format_double(buf, v));
+}
+
 } // namespace kestrel

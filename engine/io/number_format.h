@@ -6,6 +6,8 @@
 // one 64x128-bit product in the common case; it costs well under half of libstdc++'s.
 #pragma once
 
+#include <string>
+
 namespace kestrel {
 
 // The most characters of format_double's text: sign, 17 digits, point and "e-308".
@@ -18,6 +20,9 @@ inline constexpr int format_double_room = 36;
 // std::to_chars chooses; fixed text of an integer above 2^53 shows its exact digits, as std::to_chars
 // does. -0.0 is "-0"; NaN is "nan" and the infinities "inf" and "-inf".
 char* format_double(char* out, double v);
+
+// The same text as a string (for messages and files written once, not per value: it allocates).
+std::string format_double(double v);
 
 namespace number_format_detail {
 // Exposed for the tests, which check them against exact arithmetic over the ranges used.

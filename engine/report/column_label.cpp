@@ -1,19 +1,11 @@
 #include "report/column_label.h"
 
+#include "xml/text.h"
 #include "xml/units.h"
 
 namespace kestrel {
 
 namespace {
-
-std::string_view trim(std::string_view s)
-{
-    while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
-        s.remove_prefix(1);
-    while (!s.empty() && (s.back() == ' ' || s.back() == '\t'))
-        s.remove_suffix(1);
-    return s;
-}
 
 bool is_dimensioned_unit(const std::string& text)
 {
@@ -44,13 +36,13 @@ std::optional<ColumnLabel> nasa_suffix(const std::vector<std::string_view>& toke
 
 ColumnLabel column_label(std::string_view header)
 {
-    const std::string_view h = trim(header);
+    const std::string_view h = trim_space(header);
     if (!h.empty() && h.back() == ']') {
         const std::size_t open = h.rfind('[');
         if (open != std::string_view::npos && open > 0) {
-            const std::string_view unit = trim(h.substr(open + 1, h.size() - open - 2));
+            const std::string_view unit = trim_space(h.substr(open + 1, h.size() - open - 2));
             if (!unit.empty())
-                return {std::string(trim(h.substr(0, open))), std::string(unit)};
+                return {std::string(trim_space(h.substr(0, open))), std::string(unit)};
         }
     }
     std::vector<std::string_view> tokens;
@@ -107,7 +99,7 @@ std::vector<std::string> split_list(std::string_view text)
         std::size_t comma = text.find(',', start);
         if (comma == std::string_view::npos)
             comma = text.size();
-        const std::string_view item = trim(text.substr(start, comma - start));
+        const std::string_view item = trim_space(text.substr(start, comma - start));
         if (!item.empty())
             items.emplace_back(item);
         start = comma + 1;

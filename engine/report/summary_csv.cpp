@@ -1,5 +1,7 @@
 #include "report/summary_csv.h"
 
+#include "xml/text.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -10,18 +12,9 @@ namespace kestrel {
 
 namespace {
 
-std::string_view trim(std::string_view s)
-{
-    while (!s.empty() && (s.front() == ' ' || s.front() == '\t'))
-        s.remove_prefix(1);
-    while (!s.empty() && (s.back() == ' ' || s.back() == '\t'))
-        s.remove_suffix(1);
-    return s;
-}
-
 bool parse_number(std::string_view s, double& v)
 {
-    s = trim(s);
+    s = trim_space(s);
     if (!s.empty() && s.front() == '+')
         s.remove_prefix(1);
     const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
@@ -48,7 +41,7 @@ bool is_batch_status(std::string_view status)
 
 bool is_batch_summary_header(const std::vector<std::string>& header)
 {
-    return !header.empty() && trim(header[0]) == "index" &&
+    return !header.empty() && trim_space(header[0]) == "index" &&
            std::find(header.begin(), header.end(), "status") != header.end() &&
            std::find(header.begin(), header.end(), "detail") != header.end();
 }
@@ -61,7 +54,7 @@ BatchSummary parse_batch_summary(const TextCsv& csv)
     BatchSummary summary;
     summary.path = path;
     for (const auto& h : csv.records[0])
-        summary.header.emplace_back(trim(h));
+        summary.header.emplace_back(trim_space(h));
     const auto& header = summary.header;
     if (!is_batch_summary_header(header))
         throw std::runtime_error(path + ":1: error: not a batch summary: the header must start with 'index' and "
@@ -90,7 +83,7 @@ BatchSummary parse_batch_summary(const TextCsv& csv)
             throw std::runtime_error(where + "index '" + rec[0] + "' is not a whole number >= 0");
         f.index = static_cast<std::size_t>(index);
         f.script = rec[script];
-        f.status = std::string(trim(rec[status]));
+        f.status = std::string(trim_space(rec[status]));
         if (!is_batch_status(f.status))
             throw std::runtime_error(where + "unknown status '" + f.status +
                                      "'; expected ok, load_error, non_finite, limit_exceeded, compare_failed, "
@@ -99,14 +92,14 @@ BatchSummary parse_batch_summary(const TextCsv& csv)
         const auto numbers = [&](std::size_t from, std::size_t to, bool may_be_empty, std::vector<double>& out) {
             for (std::size_t c = from; c < to; ++c) {
                 double v = std::numeric_limits<double>::quiet_NaN();
-                if ((!may_be_empty || !trim(rec[c]).empty()) && !(parse_number(rec[c], v) && std::isfinite(v)))
+                if ((!may_be_empty || !trim_space(rec[c]).empty()) && !(parse_number(rec[c], v) && std::isfinite(v)))
                     throw std::runtime_error(where + "column '" + header[c] + "': '" + rec[c] + "' is not a finite number");
                 out.push_back(v);
             }
         };
         numbers(script + 1, status, false, f.parameters);
         numbers(time + 1, compare, true, f.values);
-        f.compare = std::string(trim(rec[compare]));
+        f.compare = std::string(trim_space(rec[compare]));
         f.detail = rec[detail];
         summary.flights.push_back(std::move(f));
     }

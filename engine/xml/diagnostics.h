@@ -77,11 +77,10 @@ private:
     std::size_t skipped_ = 0;
 };
 
-// Runs `read`, the reading of one element `unit`. Without a collector that is all, and an error
-// propagates as it always did; with one, an error is recorded, `unit` is left out (the rule above) and
-// the result is false.
-template <class Read>
-bool recover_element(Diagnostics* diagnostics, const XmlNode& unit, Read&& read)
+// Runs `read`; without a collector that is all, and an error propagates as it always did. With one,
+// an error goes to `failed` and the result is false.
+template <class Read, class Failed>
+bool recover(Diagnostics* diagnostics, Read&& read, Failed&& failed)
 {
     if (!diagnostics) {
         read();
@@ -91,9 +90,16 @@ bool recover_element(Diagnostics* diagnostics, const XmlNode& unit, Read&& read)
         read();
         return true;
     } catch (const LoadError& e) {
-        diagnostics->element_failed(e, unit);
+        failed(e);
         return false;
     }
+}
+
+// Runs `read`, the reading of one element `unit`; a failure leaves `unit` out (the rule above).
+template <class Read>
+bool recover_element(Diagnostics* diagnostics, const XmlNode& unit, Read&& read)
+{
+    return recover(diagnostics, read, [&](const LoadError& e) { diagnostics->element_failed(e, unit); });
 }
 
 // The same for the children of `parent` called `name`, which `read` finds itself (so that a missing or
@@ -101,17 +107,7 @@ bool recover_element(Diagnostics* diagnostics, const XmlNode& unit, Read&& read)
 template <class Read>
 bool recover_child(Diagnostics* diagnostics, const XmlNode& parent, const char* name, Read&& read)
 {
-    if (!diagnostics) {
-        read();
-        return true;
-    }
-    try {
-        read();
-        return true;
-    } catch (const LoadError& e) {
-        diagnostics->element_failed(e, parent, name);
-        return false;
-    }
+    return recover(diagnostics, read, [&](const LoadError& e) { diagnostics->element_failed(e, parent, name); });
 }
 
 } // namespace kestrel

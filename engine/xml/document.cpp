@@ -1,6 +1,7 @@
 #include "xml/document.h"
 
 #include "xml/diagnostics.h"
+#include "xml/text.h"
 
 #include <algorithm>
 #include <charconv>
@@ -16,15 +17,6 @@ std::string tag_of(const tinyxml2::XMLElement* el)
     if (const char* name = el->Attribute("name"))
         tag += " name=\"" + std::string(name) + "\"";
     return tag + ">";
-}
-
-std::string_view trim(std::string_view s)
-{
-    const auto first = s.find_first_not_of(" \t\r\n");
-    if (first == std::string_view::npos)
-        return {};
-    const auto last = s.find_last_not_of(" \t\r\n");
-    return s.substr(first, last - first + 1);
 }
 
 std::string join(const std::set<std::string, std::less<>>& names)
@@ -185,7 +177,7 @@ void XmlDocument::check_element(const tinyxml2::XMLElement* el, const std::strin
     for (const auto* n = el->FirstChild(); n && !it->second.text_read; n = n->NextSibling()) {
         const auto* t = n->ToText();
         const std::string_view text = t ? std::string_view(t->Value()) : std::string_view();
-        const std::string_view word = trim(text);
+        const std::string_view word = trim_space(text);
         if (word.empty())
             continue;
         // tinyxml2 gives a text node the line of its first character that is not a space.
@@ -306,7 +298,7 @@ std::string XmlNode::choice_attribute(const char* name, const std::vector<std::s
     fail(std::string("attribute '") + name + "' is '" + *v + "'; expected one of " + list);
 }
 
-std::string XmlNode::text() const { return std::string(trim(raw_text())); }
+std::string XmlNode::text() const { return std::string(trim_space(raw_text())); }
 
 std::string XmlNode::raw_text() const
 {

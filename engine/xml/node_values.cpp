@@ -3,21 +3,13 @@
 #include "xml/document.h"
 
 #include "xml/number_list.h"
+#include "xml/text.h"
 
 #include <charconv>
 #include <cmath>
 
 namespace kestrel {
 namespace {
-
-std::string_view trim(std::string_view s)
-{
-    const auto first = s.find_first_not_of(" \t\r\n");
-    if (first == std::string_view::npos)
-        return {};
-    const auto last = s.find_last_not_of(" \t\r\n");
-    return s.substr(first, last - first + 1);
-}
 
 // "a length", "an angle".
 std::string with_article(const std::string& noun)
@@ -30,7 +22,7 @@ std::string with_article(const std::string& noun)
 
 std::optional<double> parse_number(std::string_view text)
 {
-    text = trim(text);
+    text = trim_space(text);
     if (text.empty())
         return std::nullopt;
     if (text.front() == '+')
@@ -132,7 +124,7 @@ double XmlNode::attribute_quantity(const char* name, const Dimension& expected, 
             fail(std::string("attribute '") + name + "' = '" + text + "' needs a unit of " + describe(expected));
         const auto u = parse_unit(default_unit);
         std::string why;
-        const auto si = checked_si(*bare, *u, trim(text), default_unit, &why);
+        const auto si = checked_si(*bare, *u, trim_space(text), default_unit, &why);
         if (!si)
             fail(std::string("attribute '") + name + "': " + why);
         q = Quantity{*si, u->dim};

@@ -1,5 +1,7 @@
 #include "xml/units.h"
 
+#include "xml/text.h"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -113,16 +115,6 @@ constexpr NamedDimension k_dimension_names[] = {
     {dim::dynamic_viscosity, "dynamic viscosity"},
     {dim::kinematic_viscosity, "kinematic viscosity"},
 };
-
-std::string_view trim(std::string_view s)
-{
-    const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
-    while (!s.empty() && space(s.front()))
-        s.remove_prefix(1);
-    while (!s.empty() && space(s.back()))
-        s.remove_suffix(1);
-    return s;
-}
 
 bool is_name_char(char c)
 {
@@ -278,7 +270,7 @@ std::string si_unit_name(const Dimension& d)
 
 std::optional<Unit> parse_unit(std::string_view text, std::string* why)
 {
-    const std::string_view whole = trim(text);
+    const std::string_view whole = trim_space(text);
     Unit result;
     if (whole.empty())
         return result;
@@ -292,7 +284,7 @@ std::optional<Unit> parse_unit(std::string_view text, std::string* why)
     for (;;) {
         const std::size_t end = whole.find_first_of("*/", pos);
         const std::string_view token =
-            trim(whole.substr(pos, end == std::string_view::npos ? std::string_view::npos : end - pos));
+            trim_space(whole.substr(pos, end == std::string_view::npos ? std::string_view::npos : end - pos));
         if (token.empty()) {
             fail(why, "missing unit factor in " + quoted(whole));
             return std::nullopt;
@@ -365,7 +357,7 @@ std::optional<Unit> parse_unit(std::string_view text, std::string* why)
 
 std::optional<Quantity> parse_quantity(std::string_view text, std::string* why)
 {
-    const std::string_view s = trim(text);
+    const std::string_view s = trim_space(text);
     if (s.empty()) {
         fail(why, "empty quantity (expected a number with an optional unit, like '55 kt')");
         return std::nullopt;
@@ -396,7 +388,7 @@ std::optional<Quantity> parse_quantity(std::string_view text, std::string* why)
     if (!unit)
         return std::nullopt;
     const auto si = checked_si(value, *unit, std::string_view(first, static_cast<std::size_t>(ptr - first)),
-                               trim(rest), why);
+                               trim_space(rest), why);
     if (!si)
         return std::nullopt;
     return Quantity{*si, unit->dim};

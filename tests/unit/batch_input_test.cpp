@@ -12,6 +12,8 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <utility>
+#include <vector>
 #include <tinyxml2.h>
 
 using namespace kestrel;
@@ -20,9 +22,11 @@ using namespace kestrel::test;
 namespace {
 
 // The batch error of `text` (in batch.xml beside ball.xml and drop.xml): read and checked as kestrel batch does.
-LoadError batch_error(const std::string& text)
+LoadError batch_error(const std::string& text, const std::vector<std::pair<std::string, std::string>>& files = {})
 {
     BatchWorld w(text);
+    for (const auto& [name, content] : files)
+        w.dir.write(name, content);
     const Registry registry = builtin_registry();
     try {
         const BatchSpec spec = read_batch(w.batch);
@@ -92,6 +96,13 @@ TEST_CASE("bad sweeps and dispersions are located errors in the batch file", "[b
         CHECK_THAT(batch_error(R"(<batch><flight script="drop.xml" reference="r.csv"/>
 <compare output="x.csv" reference="r.csv" tolerances="t.tol"/></batch>)").what(),
                    Catch::Contains("t.tol"));
+        const std::pair<std::string, std::string> tol{"t.tol", "h abs=1\n"};
+        CHECK_THAT(batch_error(R"(<batch><flight script="drop.xml" reference="r.csv"/>
+<compare output="x.csv" reference="r.csv" tolerances="t.tol"/></batch>)", {tol}).what(),
+                   Catch::Contains("writes no output 'x.csv'; it writes drop.csv"));
+        CHECK_THAT(batch_error(R"(<batch><flight script="drop.xml" reference="r.csv"/>
+<compare output="drop.csv" reference="r.csv" tolerances="t.tol"/></batch>)", {tol}).what(),
+                   Catch::Contains("flight 0's reference") && Catch::Contains("r.csv' does not exist"));
     }
 }
 

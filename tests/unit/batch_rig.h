@@ -4,9 +4,11 @@
 
 #include "batch/summary.h"
 #include "components/registry.h"
+#include "script/runner.h"
 #include "test_kit.h"
 
 #include <atomic>
+#include <stdexcept>
 #include <string>
 
 namespace kestrel::test {
@@ -49,6 +51,17 @@ struct BatchWorld {
         batch = dir.write("batch.xml", batch_text);
     }
 };
+
+// Flies drop.xml alone into the world's ref/ and keeps its output as ref/NAME: a reference a batch
+// flight of the same script matches.
+inline std::filesystem::path fly_reference(const BatchWorld& w, const std::string& name)
+{
+    if (!run_scenario(load_scenario(w.dir.path / "drop.xml"), w.dir.path / "ref", nullptr).ok)
+        throw std::runtime_error("the reference flight of drop.xml failed");
+    const auto path = w.dir.path / "ref" / name;
+    std::filesystem::rename(w.dir.path / "ref/drop.csv", path);
+    return path;
+}
 
 struct BatchRun {
     BatchResult result;

@@ -138,9 +138,7 @@ TEST_CASE("each flight is compared with its reference under the batch's toleranc
 </batch>
 )");
     w.dir.write("drop.tol", "h abs=0.01\nvd abs=0.01\n");
-    REQUIRE(run_scenario(load_scenario(w.dir.path / "drop.xml"), w.dir.path / "ref", nullptr).ok);
-    std::filesystem::rename(w.dir.path / "ref/drop.csv", w.dir.path / "ref/good.csv");
-    std::string bad = read_file(w.dir.path / "ref/good.csv");
+    std::string bad = read_file(fly_reference(w, "good.csv"));
     const auto last = bad.rfind(',');
     bad.insert(last + 1, "1");
     w.dir.write("ref/bad.csv", bad);

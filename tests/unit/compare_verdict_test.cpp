@@ -180,10 +180,8 @@ TEST_CASE("kestrel batch fails a flight's compare as kestrel compare does: a par
 </batch>
 )");
     w.dir.write("drop.tol", "h abs=0.01\nvd abs=0.01\n");
-    REQUIRE(run_scenario(load_scenario(w.dir.path / "drop.xml"), w.dir.path / "ref", nullptr).ok);
-    std::filesystem::rename(w.dir.path / "ref/drop.csv", w.dir.path / "ref/good.csv");
     // The reference goes on a second after the flight's end: the flight covers only part of it.
-    w.dir.write("ref/longer.csv", test::read_file(w.dir.path / "ref/good.csv") + "3,0,0\n");
+    w.dir.write("ref/longer.csv", test::read_file(test::fly_reference(w, "good.csv")) + "3,0,0\n");
     auto rows = test::lines_of(test::run_batch_file(w.batch, w.dir.path / "out", 2).summary);
     REQUIRE(rows.size() == 3);
     CHECK(std::regex_search(rows[1], std::regex(",ok,.*,pass,$")));
