@@ -6,6 +6,7 @@
 #include "components/mass/mass_items.h"
 #include "components/propulsion/propulsion.h"
 #include "components/registry.h"
+#include "components/rotor/rotor.h"
 
 namespace kestrel {
 
@@ -19,6 +20,7 @@ void register_builtin_components(Registry& registry)
     register_control_channels(registry);
     register_landing_gear(registry);
     register_fcs_components(registry);
+    register_rotors(registry);
 }
 
 } // namespace kestrel
