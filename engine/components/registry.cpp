@@ -89,6 +89,9 @@ void BuildContext::attach_shaft(const XmlNode& where, const std::string& shaft, 
         s.inertia += a.gear_ratio * a.gear_ratio * a.inertia;
         s.spin_moment_bas += a.gear_ratio * a.inertia * a.spin_bas.value_or(s.spin_bas);
         s.links.emplace_back(links_++, a.gear_ratio);
+        s.has_engine = s.has_engine || a.role == ShaftAttachment::Role::engine;
+        if (a.role == ShaftAttachment::Role::rotor && s.rotor.empty())
+            s.rotor = where.path();
         return;
     }
     std::string known;

@@ -29,6 +29,9 @@ struct ShaftAttachment {
     double gear_ratio = 1.0;
     double inertia = 0.0;
     std::optional<Vec3> spin_bas;
+    // An engine drives the shaft; a rotor needs one that does (a helicopter's drivetrain with no engine
+    // is refused at load). Anything else (a propeller, a load, a governor) is neither.
+    enum class Role { other, engine, rotor } role = Role::other;
 };
 
 // What a factory declares while it builds its component. The loader derives everything else (where
@@ -96,6 +99,8 @@ public:
         Vec3 spin_bas = Vec3::UnitX(); // the shaft's own spin direction
         Vec3 spin_moment_bas = Vec3::Zero(); // Σ g_i·I_i·s_i (with the shaft's own): h = ω·this
         std::vector<std::pair<std::uint32_t, double>> links; // (link index, gear ratio)
+        bool has_engine = false;
+        std::string rotor; // the first rotor attached, as errors name it ("" if none)
         SignalId out_acceleration = 0, out_moment[3] = {0, 0, 0};
     };
     std::uint32_t state_count() const { return static_cast<std::uint32_t>(states_.size()); }

@@ -162,6 +162,9 @@ static std::shared_ptr<const Vehicle> load_document(XmlDocument& doc, const std:
         if (shaft.links.empty())
             shaft_nodes[k].fail("shaft '" + shaft.name + "' turns nothing: attach an engine, propeller or rotor to it "
                                 "with shaft=\"" + shaft.name + "\" below it");
+        if (!shaft.rotor.empty() && !shaft.has_engine)
+            shaft_nodes[k].fail("shaft '" + shaft.name + "' turns " + shaft.rotor + " but no engine drives it: attach a "
+                                "<turboshaft> (or <piston_engine>) with shaft=\"" + shaft.name + "\" below it");
         if (!(shaft.inertia > 0.0))
             shaft_nodes[k].fail("shaft '" + shaft.name + "' has no inertia: give an <inertia> to it or to a "
                                 "component on it");

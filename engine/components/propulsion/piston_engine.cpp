@@ -30,7 +30,8 @@ public:
         }
         engine_ = read_engine_model(node);
         ctx.attach_shaft(node, node.required_attribute("shaft"),
-                         {gear_ratio_child(node), non_negative_child(node, "inertia", dim::inertia, 0.0), std::nullopt});
+                         {gear_ratio_child(node), non_negative_child(node, "inertia", dim::inertia, 0.0), std::nullopt,
+                          ShaftAttachment::Role::engine});
         ctx.add_hints(3); // mixture 0, power factor 1, throttle map 2
         // Levers constant over a step (inputs, sampled laws) are looked up once a step.
         levers_cached_ = ctx.step_constant(throttle_) && ctx.step_constant(mixture_);

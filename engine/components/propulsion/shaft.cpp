@@ -88,6 +88,9 @@ void register_propulsion(Registry& registry)
     register_shaft(registry);
     register_piston_engine(registry);
     register_propeller(registry);
+    register_turboshaft(registry);
+    register_governor(registry);
+    register_shaft_load(registry);
 }
 
 } // namespace kestrel
