@@ -39,7 +39,7 @@ TrimTarget read_trim(const XmlNode& node, const Vehicle& vehicle)
     const bool ground = t.mode == Mode::ground;
 
     if (ground) {
-        for (const char* a : {"airspeed", "calibrated_airspeed", "sideslip", "axes"})
+        for (const char* a : {"airspeed", "calibrated_airspeed", "sideslip", "axes", "unknowns", "climb_rate"})
             forbid(node, a, "has no meaning on the ground (mode=\"ground\" trims height, pitch and roll at rest)");
     } else {
         const bool tas = node.attribute("airspeed").has_value(), cas = node.attribute("calibrated_airspeed").has_value();
@@ -47,13 +47,32 @@ TrimTarget read_trim(const XmlNode& node, const Vehicle& vehicle)
             node.fail("a " + mode + " trim needs either airspeed (true) or calibrated_airspeed, not both");
         t.airspeed_kind = cas ? TrimTarget::Airspeed::calibrated : TrimTarget::Airspeed::true_airspeed;
         t.airspeed = node.attribute_quantity(cas ? "calibrated_airspeed" : "airspeed", dim::velocity);
-        if (!(t.airspeed > 0.0))
-            node.fail("the airspeed must be positive");
+        if (t.mode == Mode::level ? !(t.airspeed >= 0.0) : !(t.airspeed > 0.0))
+            node.fail(t.mode == Mode::level ? "the airspeed must be positive, or 0 for a hover"
+                                            : "the airspeed must be positive (only a level trim may hover)");
         const std::string axes = node.choice_attribute("axes", {"auto", "all", "longitudinal"}, "auto");
         t.axes = axes == "all" ? TrimTarget::Axes::all
                  : axes == "longitudinal" ? TrimTarget::Axes::longitudinal : TrimTarget::Axes::automatic;
         if (t.mode == Mode::turn && t.axes == TrimTarget::Axes::longitudinal)
             node.fail("a turn balances all six axes; axes=\"longitudinal\" is only for level flight and climbs");
+        const std::string unknowns = node.choice_attribute("unknowns", {"auto", "air_angles", "attitude"}, "auto");
+        t.unknowns = unknowns == "air_angles" ? TrimTarget::Unknowns::air_angles
+                     : unknowns == "attitude" ? TrimTarget::Unknowns::attitude : TrimTarget::Unknowns::automatic;
+        if (t.mode == Mode::climb && t.unknowns == TrimTarget::Unknowns::attitude)
+            node.fail("a climb trim solves for alpha and leaves the climb rate free; for a given climb rate with "
+                      "unknowns=\"attitude\", use mode=\"level\" with climb_rate");
+        if (node.attribute("climb_rate")) {
+            if (t.mode == Mode::climb)
+                node.fail("attribute 'climb_rate' is for mode=\"level\" and \"turn\": a climb trim leaves the climb "
+                          "rate free (its <set> inputs fix it)");
+            t.climb_rate = node.attribute_quantity("climb_rate", dim::velocity);
+            if ((tas || t.airspeed == 0.0) && !(std::abs(t.climb_rate) <= t.airspeed))
+                node.fail("climb_rate (" + node.required_attribute("climb_rate") + ") must not exceed the airspeed (" +
+                          node.required_attribute(tas ? "airspeed" : "calibrated_airspeed") +
+                          ") in size; a hover has none");
+        }
+        if (t.airspeed == 0.0 && t.unknowns == TrimTarget::Unknowns::air_angles)
+            node.fail("alpha is not defined at zero airspeed: trim a hover with unknowns=\"attitude\" (or \"auto\")");
     }
     if (node.attribute("height"))
         t.height = node.attribute_quantity("height", dim::length);
@@ -74,6 +93,10 @@ TrimTarget read_trim(const XmlNode& node, const Vehicle& vehicle)
             t.sideslip = node.attribute_quantity("sideslip", dim::angle);
         if (!(std::abs(t.sideslip) < 1.0))
             node.fail("sideslip must lie within about ±57° (1 rad)");
+        if (t.sideslip != 0.0 && !ground && t.airspeed == 0.0)
+            node.fail("sideslip has no meaning in a hover: there is no air-relative velocity");
+        if (t.sideslip != 0.0 && t.unknowns == TrimTarget::Unknowns::attitude && t.axes == TrimTarget::Axes::longitudinal)
+            node.fail("a longitudinal trim with unknowns=\"attitude\" holds the wings level at zero sideslip");
     }
     if (node.attribute("tolerance")) {
         t.tolerance = node.attribute_quantity("tolerance", dim::none);

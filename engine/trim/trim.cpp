@@ -1,8 +1,10 @@
 #include "trim/trim.h"
 
+#include "earth/geodetic.h"
 #include "sim/simulation.h"
 #include "trim/trim_problem.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -43,6 +45,58 @@ std::string limits_text(const std::vector<TrimVariable>& vars)
 
 } // namespace
 
+TrimTarget::Unknowns resolved_unknowns(const TrimTarget& target, double true_airspeed)
+{
+    using Unknowns = TrimTarget::Unknowns;
+    if (target.mode == TrimTarget::Mode::ground || target.mode == TrimTarget::Mode::climb)
+        return Unknowns::air_angles;
+    if (target.unknowns != Unknowns::automatic)
+        return target.unknowns;
+    return true_airspeed < attitude_below_airspeed ? Unknowns::attitude : Unknowns::air_angles;
+}
+
+std::string target_error(const TrimTarget& t)
+{
+    using Mode = TrimTarget::Mode;
+    using Unknowns = TrimTarget::Unknowns;
+    if (t.height && !(*t.height >= min_file_height && *t.height <= max_file_height))
+        return "the height must lie within -10 km and 1000 km";
+    if (t.mode == Mode::ground)
+        return t.climb_rate != 0.0 ? "a ground trim has no climb rate" : "";
+    if (!std::isfinite(t.airspeed) || t.airspeed < 0.0)
+        return "the airspeed must be positive, or 0 for a hover";
+    if (t.airspeed == 0.0 && t.mode != Mode::level)
+        return std::string("a ") + trim_mode_name(t.mode) + " trim needs a positive airspeed (only a level trim may hover)";
+    if (t.airspeed == 0.0 && t.unknowns == Unknowns::air_angles)
+        return "alpha is not defined at zero airspeed; trim a hover with unknowns=\"attitude\" (or \"auto\")";
+    if (t.mode == Mode::climb && t.unknowns == Unknowns::attitude)
+        return "a climb trim solves for α and leaves the climb rate free; for a given climb rate with the attitude "
+               "unknowns, use mode=\"level\" with climb_rate";
+    if (t.mode == Mode::climb && t.climb_rate != 0.0)
+        return "a climb trim leaves the climb rate free (the settings fix it); give climb_rate with mode=\"level\"";
+    if (!std::isfinite(t.climb_rate))
+        return "the climb rate must be finite";
+    if (t.airspeed == 0.0 && t.sideslip != 0.0)
+        return "sideslip has no meaning in a hover: there is no air-relative velocity";
+    if ((t.airspeed_kind == TrimTarget::Airspeed::true_airspeed || t.airspeed == 0.0) &&
+        std::abs(t.climb_rate) > t.airspeed)
+        return "the climb rate (" + std::to_string(t.climb_rate) + " m/s) exceeds the airspeed (" +
+               std::to_string(t.airspeed) + " m/s): |climb_rate| ≤ airspeed, and a hover has none";
+    if (t.unknowns == Unknowns::attitude && t.axes == TrimTarget::Axes::longitudinal && t.sideslip != 0.0)
+        return "a longitudinal trim with unknowns=\"attitude\" holds the wings level at zero sideslip";
+    return "";
+}
+
+const char* trim_unknowns_name(TrimTarget::Unknowns unknowns)
+{
+    switch (unknowns) {
+    case TrimTarget::Unknowns::automatic: return "auto";
+    case TrimTarget::Unknowns::air_angles: return "air_angles";
+    case TrimTarget::Unknowns::attitude: return "attitude";
+    }
+    return "?";
+}
+
 const char* trim_mode_name(TrimTarget::Mode mode)
 {
     switch (mode) {
@@ -61,10 +115,15 @@ void apply_trim(Simulation& sim, const TrimResult& result, double start_time)
         sim.set_input(in.signal, in.value);
 }
 
-TrimResult trim(Simulation& sim, const InitialConditions& base, const TrimTarget& target, double start_time)
+TrimResult trim(Simulation& sim, const InitialConditions& base, const TrimTarget& target, double start_time,
+                std::span<const TrimVariable> first_guess)
 {
     TrimProblem problem(sim, base, target, start_time);
     std::vector<BoundedUnknown> unknowns = problem.unknowns();
+    for (const TrimVariable& g : first_guess)
+        for (std::size_t j = 0; j < unknowns.size(); ++j)
+            if (problem.variables()[j].name == g.name)
+                unknowns[j].value = std::clamp(g.value, unknowns[j].min, unknowns[j].max);
     if (target.mode == TrimTarget::Mode::ground) {
         Eigen::VectorXd z(static_cast<Eigen::Index>(unknowns.size()));
         for (std::size_t j = 0; j < unknowns.size(); ++j)
@@ -119,9 +178,11 @@ TrimResult trim(Simulation& sim, const InitialConditions& base, const TrimTarget
     const TrimFlight f = problem.flight(rep.x);
     res.initial = f.ic;
     res.inputs = problem.inputs(rep.x);
+    res.unknowns = problem.unknowns_kind();
     res.airspeed = problem.airspeed();
     res.alpha = f.alpha;
     res.beta = f.beta;
+    res.track = f.track;
     res.roll = f.ic.attitude.roll;
     res.pitch = f.ic.attitude.pitch;
     res.heading = f.ic.attitude.yaw;

@@ -3,8 +3,10 @@
 #include "earth/geodetic.h"
 #include "sim/simulation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <stdexcept>
 
 namespace kestrel {
@@ -55,14 +57,30 @@ TrimProblem::TrimProblem(Simulation& sim, const InitialConditions& base, const T
     using Mode = TrimTarget::Mode;
     const Vehicle& vehicle = sim.vehicle();
     const bool ground = target.mode == Mode::ground;
+    bool has_track = false;
     height_ = target.height.value_or(base.position.h);
     heading_ = target.heading.value_or(base.heading.value_or(base.attitude.yaw));
+    if (const std::string why = target_error(target); !why.empty())
+        throw std::invalid_argument("trim: " + why);
     if (!ground) {
-        if (!(target.airspeed > 0.0) || !std::isfinite(target.airspeed))
-            throw std::invalid_argument("trim: a flight trim needs a positive airspeed");
         const AirState air = sim.environment().atmosphere.at_geometric_height(height_);
         airspeed_ = target.airspeed_kind == TrimTarget::Airspeed::calibrated
                         ? true_from_calibrated(target.airspeed, air) : target.airspeed;
+        attitude_ = resolved_unknowns(target, airspeed_) == TrimTarget::Unknowns::attitude;
+        if (!attitude_ && !(airspeed_ > 0.0))
+            throw std::invalid_argument("trim: alpha is not defined at zero airspeed; trim a hover with unknowns=attitude");
+        // The climb rate is relative to the Earth; relative to the air it is that plus the wind's down
+        // component, and the air-relative velocity has to hold it.
+        TableHint hints[3] = {0, 0, 0};
+        const double wind_down = sim.environment().wind.calm() ? 0.0 : sim.environment().wind.wind_ned(height_, hints).z();
+        const double v_up = target.mode == Mode::climb ? 0.0 : target.climb_rate + wind_down;
+        if (!(std::abs(v_up) <= airspeed_))
+            throw std::invalid_argument("trim: the climb rate relative to the air, " + std::to_string(v_up) +
+                                        " m/s, exceeds the true airspeed, " + std::to_string(airspeed_) + " m/s");
+        // In a hover and straight up or down the air-relative velocity has no horizontal direction.
+        has_track = std::abs(v_up) < airspeed_;
+        if (attitude_ && !has_track && target.sideslip != 0.0)
+            throw std::invalid_argument("trim: sideslip has no meaning in a hover or a vertical climb or descent");
     }
 
     sim.reset(base, start_time);
@@ -102,9 +120,11 @@ TrimProblem::TrimProblem(Simulation& sim, const InitialConditions& base, const T
         roll_ = static_cast<int>(unknowns_.size());
         add_unknown("attitude/roll", dim::angle, base.attitude.roll, -target.max_roll, target.max_roll, 1e-7);
     } else {
-        const double alpha0 = 0.05;
-        alpha_ = static_cast<int>(unknowns_.size());
-        add_unknown("aero/alpha", dim::angle, alpha0, -target.max_alpha, target.max_alpha, 1e-7);
+        const double alpha0 = 0.05; // a cruise's α, and the pitch's first guess in both parametrizations
+        if (!attitude_) {
+            alpha_ = static_cast<int>(unknowns_.size());
+            add_unknown("aero/alpha", dim::angle, alpha0, -target.max_alpha, target.max_alpha, 1e-7);
+        }
         pitch_ = static_cast<int>(unknowns_.size());
         add_unknown("attitude/pitch", dim::angle, alpha0, -target.max_pitch, target.max_pitch, 1e-7);
         if (target.mode == Mode::turn) {
@@ -116,7 +136,13 @@ TrimProblem::TrimProblem(Simulation& sim, const InitialConditions& base, const T
             roll_ = static_cast<int>(unknowns_.size());
             add_unknown("attitude/roll", dim::angle, 0.0, -target.max_roll, target.max_roll, 1e-7);
         }
-        climb_constraint_ = !climb;
+        // Attitude: the track sets the sideslip. With the wings held level (longitudinal) both are 0.
+        if (attitude_ && all_axes && has_track) {
+            track_ = static_cast<int>(unknowns_.size());
+            add_unknown("velocity/air-track", dim::angle, target.sideslip, -std::numbers::pi, std::numbers::pi, 1e-7);
+            beta_constraint_ = true;
+        }
+        climb_constraint_ = !climb && !attitude_;
     }
 
     first_state_ = static_cast<int>(unknowns_.size());
@@ -143,6 +169,8 @@ TrimProblem::TrimProblem(Simulation& sim, const InitialConditions& base, const T
         residuals_.push_back({states[i].name + "-dot", states[i].dim / dim::time, 0.0});
     if (climb_constraint_)
         residuals_.push_back({"velocity/climb-rate", dim::velocity, 0.0});
+    if (beta_constraint_)
+        residuals_.push_back({"aero/beta-error", dim::angle, 0.0});
 }
 
 void TrimProblem::add_unknown(std::string name, const Dimension& dim, double value, double min, double max, double step)
@@ -169,11 +197,7 @@ TrimFlight TrimProblem::flight(const Eigen::VectorXd& z) const
         ic.vel_ned = Vec3::Zero();
         ic.rates_bas = Vec3::Zero();
     } else {
-        f.alpha = z[alpha_];
-        f.beta = target_.sideslip;
         f.turn_rate = turn_rate_ >= 0 ? z[turn_rate_] : 0.0;
-        const double ca = std::cos(f.alpha), sa = std::sin(f.alpha), cb = std::cos(f.beta), sb = std::sin(f.beta);
-        const Vec3 vel_air_bas = airspeed_ * Vec3(ca * cb, sb, sa * cb);
         const Environment& env = sim_.environment();
         Vec3 wind_ned = Vec3::Zero();
         if (!env.wind.calm()) {
@@ -181,7 +205,31 @@ TrimFlight TrimProblem::flight(const Eigen::VectorXd& z) const
             wind_ned = env.wind.wind_ned(ic.position.h, hints);
         }
         f.wind_bas = f.ned2bas * wind_ned;
-        ic.vel_ned = f.ned2bas.transpose() * vel_air_bas + wind_ned;
+        if (attitude_) {
+            // V·sinγ is the climb rate relative to the air (trim.h); α and β follow from the attitude.
+            f.track = track_ >= 0 ? z[track_] : 0.0;
+            const double sin_gamma = airspeed_ > 0.0 ? (target_.climb_rate + wind_ned.z()) / airspeed_ : 0.0;
+            const double cos_gamma = std::sqrt(std::max(0.0, 1.0 - sin_gamma * sin_gamma));
+            const double course = heading_ + f.track;
+            const Vec3 vel_air_ned =
+                airspeed_ * Vec3(cos_gamma * std::cos(course), cos_gamma * std::sin(course), -sin_gamma);
+            const Vec3 vel_air_bas = f.ned2bas * vel_air_ned;
+            // (0 in a hover: atan2 of a signed zero could give π)
+            f.alpha = airspeed_ > 0.0 ? std::atan2(vel_air_bas.z(), vel_air_bas.x()) : 0.0;
+            f.beta = airspeed_ > 0.0 ? std::asin(std::clamp(vel_air_bas.y() / airspeed_, -1.0, 1.0)) : 0.0;
+            ic.vel_ned = vel_air_ned + wind_ned;
+        } else {
+            f.alpha = z[alpha_];
+            f.beta = target_.sideslip;
+            const double ca = std::cos(f.alpha), sa = std::sin(f.alpha), cb = std::cos(f.beta), sb = std::sin(f.beta);
+            const Vec3 vel_air_bas = airspeed_ * Vec3(ca * cb, sb, sa * cb);
+            ic.vel_ned = f.ned2bas.transpose() * vel_air_bas + wind_ned;
+            const Vec3 vel_air_ned = ic.vel_ned - wind_ned;
+            const double horizontal = std::hypot(vel_air_ned.x(), vel_air_ned.y());
+            f.track = horizontal > 0.0 ? std::remainder(std::atan2(vel_air_ned.y(), vel_air_ned.x()) - heading_,
+                                                        2.0 * std::numbers::pi)
+                                       : 0.0;
+        }
         const Vec3 omg_ned = transport_rate_ned(env.planet, ic.position.lat, ic.position.h, ic.vel_ned) +
                              Vec3(0.0, 0.0, f.turn_rate);
         ic.rates_bas = f.ned2bas * omg_ned;
@@ -231,7 +279,9 @@ bool TrimProblem::residual(const Eigen::VectorXd& z, Eigen::VectorXd& r)
     for (std::size_t s : trimmed_states_)
         r[i++] = xdot_[rigid::count + s];
     if (climb_constraint_)
-        r[i++] = -f.vel_ned.z();
+        r[i++] = -f.vel_ned.z() - target_.climb_rate;
+    if (beta_constraint_)
+        r[i++] = f.beta - target_.sideslip;
     return r.allFinite();
 }
 

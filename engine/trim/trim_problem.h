@@ -1,5 +1,5 @@
-// The trim as a set of bounded unknowns and residuals over a simulation (see sim/trim.h for the
-// definition of "steady"). Internal to trim.cpp; a header of its own so it can be tested and read apart
+// The trim as a set of bounded unknowns and residuals over a simulation (see trim/trim.h for the
+// definition of "steady" and the two parametrizations of a flight). Internal to trim.cpp; a header of its own so it can be tested and read apart
 // from the result's reporting.
 #pragma once
 
@@ -24,6 +24,7 @@ struct TrimFlight {
     Vec3 vel_ned = Vec3::Zero();  // relative to the Earth
     Vec3 wind_bas = Vec3::Zero();
     double alpha = 0.0, beta = 0.0, turn_rate = 0.0;
+    double track = 0.0; // χ: the air-relative velocity's horizontal direction relative to the heading
 };
 
 class TrimProblem {
@@ -36,6 +37,8 @@ public:
     Eigen::Index residual_count() const { return static_cast<Eigen::Index>(residuals_.size()); }
     double airspeed() const { return airspeed_; }
     double tolerance() const { return tolerance_; }
+    TrimTarget::Unknowns unknowns_kind() const { return attitude_ ? TrimTarget::Unknowns::attitude
+                                                                  : TrimTarget::Unknowns::air_angles; }
 
     TrimFlight flight(const Eigen::VectorXd& z) const;
     // Puts the simulation at z (reset and inputs) and evaluates the residuals there.
@@ -59,11 +62,12 @@ private:
     std::vector<BoundedUnknown> unknowns_;
     std::vector<TrimVariable> variables_;
     std::vector<TrimResidual> residuals_;
+    bool attitude_ = false; // the attitude parametrization (no α)
     // Positions in z (-1: not an unknown in this mode); trimmed component states follow.
-    int alpha_ = -1, pitch_ = -1, roll_ = -1, turn_rate_ = -1, height_index_ = -1;
+    int alpha_ = -1, pitch_ = -1, roll_ = -1, track_ = -1, turn_rate_ = -1, height_index_ = -1;
     int first_state_ = 0;
     std::vector<std::size_t> trimmed_states_; // component-state indices
-    bool climb_constraint_ = false;
+    bool climb_constraint_ = false, beta_constraint_ = false;
     std::vector<int> rows_; // which of u̇ v̇ ẇ ṗ q̇ ṙ are residuals
     std::vector<double> xdot_;
 };

@@ -1,6 +1,10 @@
 // kestrel trim: load a script, trim its aircraft as its <trim> element asks, and print the controls,
-// the attitude, the residuals and the iterations. Optionally fly the trimmed state with no input.
+// the attitude, the residuals and the iterations. Optionally fly the trimmed state with no input, or
+// sweep the trim over one of its attributes into a CSV (trim_sweep.h).
 #include "commands.h"
+
+#include "cli_args.h"
+#include "trim_sweep.h"
 
 #include "script/scenario.h"
 #include "sim/simulation.h"
@@ -19,6 +23,24 @@ namespace fs = std::filesystem;
 constexpr double ft = 0.3048;
 constexpr double kt = 1852.0 / 3600.0;
 constexpr double deg = std::numbers::pi / 180.0;
+
+constexpr const char* usage_line = "usage: kestrel trim SCRIPT [--fly SECONDS | --sweep NAME=FROM:TO:STEP -o FILE.csv]\n";
+constexpr const char* usage_text =
+    "usage: kestrel trim SCRIPT [--fly SECONDS | --sweep NAME=FROM:TO:STEP -o FILE.csv]\n"
+    "  trims the script's aircraft as its <trim> element asks (schemas/trim.md) and prints the controls,\n"
+    "  attitude, residuals and iterations.\n"
+    "  --fly SECONDS  then flies the trimmed state with no input and prints how far height, yaw and\n"
+    "                 airspeed wander.\n"
+    "  --sweep NAME=FROM:TO:STEP\n"
+    "                 trims at every point of a sweep of one <trim> attribute instead, each point from the\n"
+    "                 last converged one: NAME is airspeed, calibrated_airspeed, height or climb_rate;\n"
+    "                 FROM, TO and STEP are quantities, and FROM and TO without a unit take STEP's:\n"
+    "                 airspeed=0:150:10kt, height=0ft:8000ft:1000ft. STEP > 0; TO < FROM sweeps down.\n"
+    "  -o FILE.csv    the sweep's CSV, written whole at the end: one row per point with the swept value,\n"
+    "                 ok, iterations, the largest residual, every trim variable (angles in deg), alpha,\n"
+    "                 beta, flight path, climb rate and the columns of the script's first <output>.\n"
+    "exit status: 0 trimmed, 1 a load error, 2 a usage error, 3 no trim (a sweep: any point, after\n"
+    "writing every point)\n";
 
 void load(const fs::path& script, kestrel::Scenario& scenario, std::optional<kestrel::TrimTarget>& target)
 {
@@ -45,7 +67,9 @@ void print(const kestrel::Scenario& s, const kestrel::TrimTarget& t, const kestr
     const auto& c = sim.vehicle().core;
     std::printf("script     %s\n           %s\n", s.file.string().c_str(), s.name.c_str());
     std::printf("vehicle    %s (%s)\n", sim.vehicle().name.c_str(), sim.vehicle().file.string().c_str());
-    std::printf("trim       %s%s\n", kestrel::trim_mode_name(t.mode), r.ok ? "" : "  (FAILED)");
+    std::printf("trim       %s%s%s\n", kestrel::trim_mode_name(t.mode),
+                r.unknowns == kestrel::TrimTarget::Unknowns::attitude ? ", attitude unknowns" : "",
+                r.ok ? "" : "  (FAILED)");
     std::printf("           %d iterations, %d evaluations, largest residual %.3g\n", r.iterations, r.evaluations,
                 r.residual);
     std::printf("unknowns\n");
@@ -92,34 +116,51 @@ bool fly(kestrel::Simulation& sim, double seconds)
 
 int command_trim(const std::vector<std::string>& args)
 {
-    std::string script;
+    std::string script, out;
+    std::optional<kestrel::TrimSweep> sweep;
     double fly_seconds = 0.0;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        if (args[i] == "--help") {
-            std::cout << "usage: kestrel trim SCRIPT [--fly SECONDS]\n"
-                         "  trims the script's aircraft as its <trim> element asks (schemas/trim.md) and prints\n"
-                         "  the controls, attitude, residuals and iterations; --fly then flies the trimmed state\n"
-                         "  with no input and prints how far height, yaw and airspeed wander.\n";
-            return 0;
-        } else if (args[i] == "--fly" && i + 1 < args.size()) {
-            const auto v = kestrel::parse_number(args[++i]);
-            if (!v || !(*v > 0.0) || *v > 1e6) {
-                std::cerr << "kestrel trim: --fly needs a positive number of seconds\n";
-                return 2;
+    try {
+        kestrel::ArgReader r(args);
+        while (r.next()) {
+            const std::string& arg = r.arg();
+            if (arg == "--help" || arg == "-h") {
+                std::cout << usage_text;
+                return 0;
+            } else if (arg == "--fly") {
+                const auto v = kestrel::parse_number(r.value());
+                if (!v || !(*v > 0.0) || *v > 1e6)
+                    throw kestrel::UsageError("--fly needs a positive number of seconds");
+                fly_seconds = *v;
+            } else if (arg == "--sweep") {
+                if (sweep)
+                    throw kestrel::UsageError("one --sweep at a time");
+                try {
+                    sweep = kestrel::parse_trim_sweep(r.value());
+                } catch (const std::invalid_argument& e) {
+                    throw kestrel::UsageError(std::string("--sweep: ") + e.what());
+                }
+            } else if (arg == "-o" || arg == "--out") {
+                out = r.value();
+            } else if (r.is_option()) {
+                throw kestrel::UsageError("unknown option '" + r.given() + "'");
+            } else if (script.empty()) {
+                script = arg;
+            } else {
+                throw kestrel::UsageError("more than one script given");
             }
-            fly_seconds = *v;
-        } else if (!args[i].empty() && args[i][0] == '-') {
-            std::cerr << "kestrel trim: unknown option '" << args[i] << "'\n";
-            return 2;
-        } else if (script.empty()) {
-            script = args[i];
-        } else {
-            std::cerr << "kestrel trim: more than one script given\n";
-            return 2;
         }
-    }
-    if (script.empty()) {
-        std::cerr << "usage: kestrel trim SCRIPT [--fly SECONDS]\n";
+        if (script.empty())
+            throw kestrel::UsageError("no script given");
+        if (sweep && fly_seconds > 0.0)
+            throw kestrel::UsageError("--sweep and --fly do not go together: fly one trim at a time");
+        if (sweep && out.empty())
+            throw kestrel::UsageError("--sweep needs -o FILE.csv");
+        if (!sweep && !out.empty())
+            throw kestrel::UsageError("-o is for the CSV of a --sweep");
+        if (!out.empty() && fs::path(out).extension() != ".csv")
+            throw kestrel::UsageError("-o " + out + ": the sweep's output must end in .csv");
+    } catch (const kestrel::UsageError& e) {
+        std::cerr << "kestrel trim: " << e.what() << "\n" << usage_line;
         return 2;
     }
 
@@ -135,6 +176,8 @@ int command_trim(const std::vector<std::string>& args)
         std::cerr << script << ": error: the script has no <trim> element (see schemas/trim.md)\n";
         return 1;
     }
+    if (sweep)
+        return run_trim_sweep(scenario, *target, *sweep, out);
     kestrel::Simulation sim(scenario.vehicle, scenario.environment, scenario.step);
     kestrel::TrimResult result;
     try {
