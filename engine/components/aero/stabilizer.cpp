@@ -3,8 +3,11 @@
 // tail arm. The horizontal one makes drag and lift at α_h = α_local + i_h − (∂ε/∂α)·α (eq. 2.61 with
 // the erratum's minus: downwash lowers the tail's angle of attack), the vertical one drag and side
 // force at its local sideslip. Moments come only from the force's arm, M = r_AC × F (eq. 2.62).
+// A horizontal one's incidence may follow a signal (a stabilator): i_h = fixed value + signal, read at
+// every evaluation.
 #include "components/aero/aero_surface.h"
 #include "components/aero/aircraft_aerodynamics.h"
+#include "xml/units.h"
 
 #include <cmath>
 #include <numbers>
@@ -28,8 +31,25 @@ public:
                 if (auto wrong = node.child(only_horizontal))
                     wrong->fail(std::string("<") + only_horizontal + "> belongs to a type=\"horizontal\" stabilizer");
         if (horizontal_) {
-            if (auto i = node.child("incidence"))
-                incidence_ = i->quantity(dim::angle);
+            if (auto i = node.child("incidence")) {
+                // <incidence signal="NAME"/> makes i_h follow a signal (a stabilator); a value, when
+                // given too, is added to it. Without the attribute the element is a value, as before.
+                if (const auto signal = i->attribute("signal")) {
+                    incidence_signal_ = ctx.read_signal(*i, *signal);
+                    const Dimension d = ctx.info(incidence_signal_).dim;
+                    if (!(d == dim::angle))
+                        i->fail("incidence signal '" + *signal + "' must be an angle (i_h, trailing edge down "
+                                "positive); it is " + describe(d));
+                    has_incidence_signal_ = true;
+                    if (!i->text().empty())
+                        incidence_ = i->quantity(dim::angle);
+                    else if (i->attribute("unit"))
+                        i->fail("a unit but no value: give the fixed part of i_h as the text, or leave out "
+                                "the unit (the signal is already an angle)");
+                } else {
+                    incidence_ = i->quantity(dim::angle);
+                }
+            }
             downwash_gradient_ = node.optional_child_quantity("downwash_gradient", dim::none).value_or(0.0);
         }
 
@@ -84,7 +104,9 @@ public:
         if (horizontal_) {
             // Eq. 2.61 (erratum): ε grows with the wing's angle of attack, taken at the body reference point.
             downwash = downwash_gradient_ * fast_atan2(flight.vel_air_bas.z(), flight.vel_air_bas.x());
-            const double alpha_h = flow.alpha + incidence_ - downwash;
+            const double incidence =
+                has_incidence_signal_ ? incidence_ + io.signals[incidence_signal_] : incidence_;
+            const double alpha_h = flow.alpha + incidence - downwash;
             // remainder(a, 2π) is a itself within ±π: call it only to wrap.
             in.alpha = std::abs(alpha_h) <= std::numbers::pi ? alpha_h : std::remainder(alpha_h, 2.0 * std::numbers::pi);
             // The force is still turned by the α, β of V_AC (eq. 2.59): incidence and downwash change the
@@ -117,6 +139,8 @@ public:
 private:
     bool horizontal_ = true;
     double area_ = 0.0, incidence_ = 0.0, downwash_gradient_ = 0.0;
+    bool has_incidence_signal_ = false; // i_h = incidence_ + that signal
+    SignalId incidence_signal_ = 0;
     bool uses_alpha_ = false, uses_beta_ = false; // by the coefficients
     Vec3 r_ac_ = Vec3::Zero();
     CoefficientTables tables_;

@@ -1,0 +1,262 @@
+<?xml version="1.0"?>
+<!-- Sikorsky UH-60A Black Hawk for Kestrel: the airframe (fuselage, stabilator, fin, landing gear), the
+     control rigging and the stabilator schedule. The main and tail rotors, the shaft, the turboshafts
+     and the governor are added below, at the place marked for them.
+     Sources (README.md beside this file says where each value came from): GenHel, NASA CR-166309, and
+     NASA TM-85890, as MScSim lists them (marek-cel/mscsim data/fdm/uh60/uh60_fdm.xml and marek-cel/mscsim-docs);
+     the flight-test conditions, stabilator schedule and control rigging of NASA TM-88360 (Ballin, 1987).
+     Body axes: x forward, y right, z down. The reference point O is MScSim's and GenHel's BAS origin:
+     on the main-rotor shaft axis, 1.62 m below the hub, at waterline 6.38 m. From the datum
+     (stationline SL aft-positive, waterline WL up-positive, both in m):
+       x = -(SL - 8.67 m),  z = -(WL - 6.38 m).
+     Angles are SI inside (rad); unit="deg" is for reading only. -->
+<aircraft name="Sikorsky UH-60A">
+  <description>Utility helicopter, 4-blade articulated main rotor (counter-clockwise seen from above),
+    canted tail rotor on the right of the pylon, two T700-GE-700 turboshafts, airspeed-scheduled
+    stabilator. This file holds the airframe; the rotors and drivetrain are still to come.</description>
+  <mass>
+    <!-- The flight test's 16 000 lb at its centre of mass, FS 351.0 in, WL 231.5 in (NASA TM-88360):
+         x = -(351.0 in x 0.0254 - 8.67) = -(8.9154 - 8.67) = -0.2454 m,
+         z = -(231.5 in x 0.0254 - 6.38) = -(5.8801 - 6.38) = +0.4999 m.
+         Inertia at 7258 kg (16 000 lb), NASA CR-166309. The product is the integral of xz dm, positive:
+         the tail boom and tail rotor lie aft of and above the centre of mass (x < 0, z < 0), and
+         MScSim's empty tensor holds -3753, i.e. an integral of +3753 of the same sign (README). -->
+    <total unit="lbm">16000</total>
+    <center_of_mass unit="m">-0.2454 0 0.4999</center_of_mass>
+    <inertia unit="kg*m2">
+      <ixx>7406</ixx>
+      <iyy>53513</iyy>
+      <izz>50012</izz>
+      <ixz>2134</ixz>
+    </inertia>
+  </mass>
+  <inputs>
+    <!-- Flight-test percentages of travel (TM-88360) map to these as collective = %/100 and
+         longitudinal, lateral, pedal = 2 x %/100 - 1. -->
+    <signal name="controls/collective" description="collective lever: 0 full down ... 1 full up"/>
+    <signal name="controls/longitudinal" description="cyclic stick: -1 full forward ... 1 full aft (nose up)"/>
+    <signal name="controls/lateral" description="cyclic stick: -1 full left ... 1 full right (rolls right)"/>
+    <signal name="controls/pedal" description="pedals: -1 full left ... 1 full right (yaws right)"/>
+    <signal name="controls/stabilator-manual-mode" description="0 the stabilator follows its airspeed schedule, 1 it holds controls/stabilator-manual"/>
+    <signal name="controls/stabilator-manual" unit="deg" description="stabilator angle in manual mode, trailing edge down positive (travel -30 ... 35 deg)"/>
+    <signal name="controls/engine-1-failed" description="0 engine 1 runs, 1 it has failed"/>
+    <signal name="controls/engine-2-failed" description="0 engine 2 runs, 1 it has failed"/>
+    <signal name="controls/brake-left" description="left main wheel brake, 0 ... 1"/>
+    <signal name="controls/brake-right" description="right main wheel brake, 0 ... 1"/>
+  </inputs>
+  <!-- Limits: never exceed 195 kt (Jane's, via MScSim's documentation, and MScSim's XML), load factors -1.8 ... 4.4 (MScSim). MScSim
+       multiplies each by a crash factor of 1.5; Kestrel's limits are the limit values, as the C172's
+       handbook ones are, so the factor is not applied. Structure points (MScSim): the nose, the tail
+       bumper and the four rotor-blade tips of the undeflected disc, which is tilted 3 deg forward. -->
+  <limits>
+    <structure_point name="nose" unit="m">4.63 0 0.82</structure_point>
+    <structure_point name="tail" unit="m">-9.57 0 0.75</structure_point>
+    <structure_point name="rotor tip front" unit="m">8.18 0 -1.19</structure_point>
+    <structure_point name="rotor tip rear" unit="m">-8.18 0 -2.05</structure_point>
+    <structure_point name="rotor tip left" unit="m">0 -8.18 -1.62</structure_point>
+    <structure_point name="rotor tip right" unit="m">0 8.18 -1.62</structure_point>
+    <max_calibrated_airspeed unit="kt">195</max_calibrated_airspeed>
+    <load_factor min="-1.8" max="4.4"/>
+  </limits>
+  <components>
+  <!-- Control rigging (GenHel: NASA CR-166309 and TM-85890, as TM-88360 lists it). The pilot's controls
+       in inches of travel, clamped at the stops: x_c = 10 in (collective - 0.5) (the collective's travel
+       in inches is not in the data: 10 in is assumed, and the mixing is measured from mid travel),
+       x_b = 5 in longitudinal, x_a = 5 in lateral, x_p = 2.69 in pedal. -->
+  <table name="stick-collective" unit="in"><breakpoints of="controls/collective">0 1</breakpoints><values>-5 5</values></table>
+  <table name="stick-longitudinal" unit="in"><breakpoints of="controls/longitudinal">-1 1</breakpoints><values>-5 5</values></table>
+  <table name="stick-lateral" unit="in"><breakpoints of="controls/lateral">-1 1</breakpoints><values>-5 5</values></table>
+  <table name="stick-pedal" unit="in"><breakpoints of="controls/pedal">-1 1</breakpoints><values>-2.69 2.69</values></table>
+  <!-- Mechanical mixing, inch per inch: x_p' = x_p - 0.289 x_c, x_b' = x_b - 0.164 x_c - 0.575 x_p,
+       x_a' = x_a - 0.16 x_c. -->
+  <sum name="mixed-pedal" unit="in">
+    <input>fcs/stick-pedal</input>
+    <input weight="-0.289">fcs/stick-collective</input>
+  </sum>
+  <sum name="mixed-longitudinal" unit="in">
+    <input>fcs/stick-longitudinal</input>
+    <input weight="-0.164">fcs/stick-collective</input>
+    <input weight="-0.575">fcs/stick-pedal</input>
+  </sum>
+  <sum name="mixed-lateral" unit="in">
+    <input>fcs/stick-lateral</input>
+    <input weight="-0.16">fcs/stick-collective</input>
+  </sum>
+  <!-- Blade angles, which the rotors read (rad). Each map is a straight line; a table of two points
+       writes it in the data's units. The ends of the cyclic and pedal lines, at +-10 in, lie beyond what
+       the mixed signals can reach (|x_b'| <= 7.37 in, |x_a'| <= 5.8 in, |x_p'| <= 4.14 in), so they never
+       clamp.
+       theta_0 = 9.9 deg + 16 deg x collective: collective pitch at the blade cuff. -->
+  <table name="main-rotor-collective" unit="deg"><breakpoints of="controls/collective">0 1</breakpoints><values>9.9 25.9</values></table>
+  <!-- theta_1s = 2.1 deg + 2.88 deg/in x_b': positive tilts the disc aft (aft stick). The 2.1 deg is the
+       centre of MScSim's asymmetric range, +12.3 deg full forward ... -16.5 deg full aft, with its sign
+       turned to this convention: -12.3 deg full forward ... +16.5 deg full aft, 28.8 deg = 10 in x 2.88 deg/in. -->
+  <table name="main-rotor-cyclic-longitudinal" unit="deg"><breakpoints of="fcs/mixed-longitudinal" unit="in">-10 10</breakpoints><values>-26.7 30.9</values></table>
+  <!-- theta_1c = -1.60 deg/in x_a': right stick gives a negative theta_1c, which tilts this
+       counter-clockwise rotor's disc to the right. -->
+  <table name="main-rotor-cyclic-lateral" unit="deg"><breakpoints of="fcs/mixed-lateral" unit="in">-10 10</breakpoints><values>16 -16</values></table>
+  <!-- theta_TR = 15 deg - 5.54 deg/in x_p' at the tail rotor's blade root: right pedal lowers it (less
+       anti-torque thrust, nose right). -->
+  <table name="tail-rotor-collective" unit="deg"><breakpoints of="fcs/mixed-pedal" unit="in">-10 10</breakpoints><values>70.4 -40.4</values></table>
+  <!-- The stabilator, trailing edge down positive (a positive incidence), as the flight test flew it
+       against true airspeed (TM-88360; its near-hover point, flown at 3-15 KCAS, put at 0 kt), held at
+       the ends. Near hover the schedule asks for more than the stabilator's travel (44.5 and 40.5 deg
+       against +35 deg down): the limiter holds it there, up to 55.8 kt. -->
+  <table name="stabilator-schedule" unit="deg">
+    <breakpoints of="velocity/true-airspeed" unit="kt">0 50 72 96 118 140 163</breakpoints>
+    <values>44.5 40.5 19.6 7.9 5.6 6.7 4.5</values>
+  </table>
+  <switch name="stabilator-command" unit="deg">
+    <condition signal="controls/stabilator-manual-mode" test="gt" value="0.5"/>
+    <then>controls/stabilator-manual</then>
+    <else>fcs/stabilator-schedule</else>
+  </switch>
+  <!-- Travel: up -30 deg, down +35 deg (UH-60 operator's manual, via MScSim). -->
+  <limiter name="stabilator-travel" output="fcs/stabilator" unit="deg"><input>fcs/stabilator-command</input><min>-30</min><max>35</max></limiter>
+
+  <!-- ===== ROTORS AND DRIVETRAIN GO HERE =====
+       The <shaft>, the governor, the two turboshafts (reading controls/engine-1-failed and -2-failed),
+       the main rotor (reading fcs/main-rotor-collective, -cyclic-longitudinal, -cyclic-lateral) and the
+       tail rotor (reading fcs/tail-rotor-collective). They stand below the rigging they read and above
+       the airframe, so that rotor wash on the fuselage and tail can later read the rotors' outputs.
+       ================================================================= -->
+
+  <!-- Fuselage: GenHel's D/q, L/q, M/q of alpha_WF and their sideslip increments, and Y/q, R/q, N/q of
+       sideslip (NASA CR-166309, via MScSim), in ft2 and ft3, times 0.3048^2 and 0.3048^3 exactly: with an
+       area of 1 m2 and a length of 1 m each coefficient is the table's value in m2 or m3. GenHel's psi_WF is
+       the fuselage's yaw relative to the wind, -beta: the sideslip tables are mirrored onto beta, so the
+       side force opposes the sideslip (wind from the right pushes left) and the bare fuselage is unstable
+       in yaw (C_n falls with beta). Lift up and pitching moment nose up as GenHel's. The rotor-wash
+       factors EKXWF, EKZWF are left out (README). -->
+  <fuselage name="fuselage">
+    <area unit="m2">1</area>
+    <length unit="m">1</length>
+    <!-- SL 8.78 m, WL 5.94 m (MScSim's XML has x = +0.11, a sign slip: README) -->
+    <aero_center unit="m">-0.11 0 0.44</aero_center>
+    <drag>
+      <!-- dqfmp: GenHel ft2 x 0.09290304 -->
+      <table>
+        <breakpoints of="alpha" unit="deg">-180 -90 -80 -70 -60 -50 -40 -30 -25 -20 -15 -10 -5 0 5 10 15 20 25 30 40 50 60 70 80 90 180</breakpoints>
+        <values>2.7870912 13.935456 13.4709408 12.35610432 10.59094656 8.17546752 5.66708544 4.1806368 3.4912962432 2.9431683072 2.5529755392 2.3281501824 2.1906536832 2.1906536832 2.3300082432 2.5622658432 2.9060070912 3.3983932032 4.0022629632 4.7454872832 6.13160064 7.80385536 10.2193344 12.26320128 13.4709408 13.935456 2.7870912</values>
+      </table>
+      <!-- ddqfmp: GenHel ft2 x 0.09290304, of beta = -psi_WF -->
+      <table>
+        <breakpoints of="beta" unit="deg">-90 -80 -70 -60 -50 -40 -30 -25 -20 -15 -10 -5 0 5 10 15 20 25 30 40 50 60 70 80 90</breakpoints>
+        <values>15.83996832 15.74706528 15.28255008 13.14578016 10.54449504 7.10708256 3.57676704 2.60128512 1.514319552 0.83612736 0.37161216 0.09290304 0 0.09290304 0.37161216 0.83612736 1.514319552 2.60128512 3.57676704 7.10708256 10.54449504 13.14578016 15.28255008 15.74706528 15.83996832</values>
+      </table>
+    </drag>
+    <side>
+      <!-- yqfmp: GenHel ft2 x 0.09290304, of beta = -psi_WF -->
+      <table>
+        <breakpoints of="beta" unit="deg">-90 -80 -70 -60 -50 -40 -30 -25 -20 -15 -10 -5 0 5 10 15 20 25 30 40 50 60 70 80 90</breakpoints>
+        <values>3.43741248 5.94579456 7.80385536 9.290304 9.56901312 8.54707968 6.68901888 6.0386976 4.645152 3.2516064 2.13676992 1.02193344 0 -1.02193344 -2.13676992 -3.2516064 -4.645152 -6.0386976 -6.68901888 -8.54707968 -9.56901312 -9.290304 -7.80385536 -5.94579456 -3.43741248</values>
+      </table>
+    </side>
+    <lift>
+      <!-- lqfmp: GenHel ft2 x 0.09290304 -->
+      <table>
+        <breakpoints of="alpha" unit="deg">-180 -90 -80 -70 -60 -50 -40 -30 -25 -20 -15 -10 -5 0 5 10 15 20 25 30 40 50 60 70 80 90 180</breakpoints>
+        <values>0 -2.22967296 -5.01676416 -6.68901888 -7.52514624 -7.8967584 -7.71095232 -6.5032128 -4.83095808 -3.2516064 -2.322576 -1.20773952 -0.4645152 0.09290304 0.9290304 1.8580608 2.322576 2.7870912 3.15870336 3.43741248 3.99483072 4.45934592 4.645152 4.45934592 3.62321856 2.04386688 0</values>
+      </table>
+      <!-- dlqfmp: GenHel ft2 x 0.09290304, of beta = -psi_WF -->
+      <table>
+        <breakpoints of="beta" unit="deg">-30 -25 -20 -15 -10 -5 0 5 10 15 20 25 30</breakpoints>
+        <values>2.7870912 2.04386688 1.3935456 0.9290304 0.4645152 0.18580608 0 0.18580608 0.27870912 0.65032128 1.11483648 1.8580608 2.7870912</values>
+      </table>
+    </lift>
+    <roll>
+      <!-- rqfmp: GenHel ft3 x 0.028316846592, of beta = -psi_WF -->
+      <table>
+        <breakpoints of="beta" unit="deg">-90 -80 -70 -60 -50 -40 -30 -25 -20 -15 -10 -5 0 5 10 15 20 25 30 40 50 60 70 80 90</breakpoints>
+        <values>-2.8316846592 -2.8316846592 -2.8316846592 -2.860001505792 -2.916635198976 -3.001585738752 -3.11485312512 -3.39802159104 -2.1237634944 -0.84950539776 0 0 0 0 0 0.84950539776 2.1237634944 3.39802159104 3.11485312512 3.001585738752 2.916635198976 2.860001505792 2.8316846592 2.8316846592 2.8316846592</values>
+      </table>
+    </roll>
+    <pitch>
+      <!-- mqfmp: GenHel ft3 x 0.028316846592 -->
+      <table>
+        <breakpoints of="alpha" unit="deg">-180 -90 -80 -70 -60 -50 -40 -30 -25 -20 -15 -10 -5 0 5 10 15 20 25 30 40 50 60 70 80 90 180</breakpoints>
+        <values>0 -5.6633693184 -13.30891789824 -18.26436605184 -20.67129801216 -21.52080340992 -21.52080340992 -20.95446647808 -19.8217926144 -17.83961335296 -14.72476022784 -10.76040170496 -6.51287471616 -2.54851619328 0.28316846592 2.8316846592 8.21188551168 12.7425809664 16.9901079552 21.237634944 22.93664573952 23.3613984384 22.08714034176 18.4059502848 13.30891789824 5.6633693184 0</values>
+      </table>
+      <!-- dmqfmp: GenHel ft3 x 0.028316846592, of beta = -psi_WF -->
+      <table>
+        <breakpoints of="beta" unit="deg">-30 -25 -20 -15 -10 -5 0 5 10 15 20 25 30</breakpoints>
+        <values>5.09703238656 3.68119005696 2.54851619328 1.4158423296 0.56633693184 0.28316846592 0 0.28316846592 0.56633693184 1.4158423296 2.54851619328 3.68119005696 5.09703238656</values>
+      </table>
+    </pitch>
+    <yaw>
+      <!-- nqfmp: GenHel ft3 x 0.028316846592, of beta = -psi_WF -->
+      <table>
+        <breakpoints of="beta" unit="deg">-90 -80 -70 -60 -50 -40 -30 -25 -20 -15 -10 -5 0 5 10 15 20 25 30 40 50 60 70 80 90</breakpoints>
+        <values>-11.89307556864 -9.06139090944 -6.22970625024 -3.539605824 -0.84950539776 1.670693948928 3.96435852288 5.38020085248 6.79604318208 6.22970625024 5.09703238656 2.8316846592 0 -2.8316846592 -5.09703238656 -6.22970625024 -6.79604318208 -5.38020085248 -3.96435852288 1.13267386368 4.53069545472 7.334063267328 9.401193068544 11.100203864064 12.45941250048</values>
+      </table>
+    </yaw>
+  </fuselage>
+  <!-- Stabilator (NASA CR-166309 via MScSim): 4.18 m2 at SL 17.79 m, WL 6.20 m. MScSim's cx and cz act
+       along the same aerodynamic axes as Kestrel's drag and lift (cx aft along the air, cz up), so they
+       are C_D and C_L as they stand. Its incidence is fcs/stabilator. -->
+  <stabilizer name="stabilator" type="horizontal">
+    <area unit="m2">4.18</area>
+    <aero_center unit="m">-9.12 0 0.18</aero_center>
+    <incidence signal="fcs/stabilator"/>
+    <drag>
+      <table>
+        <breakpoints of="alpha" unit="deg">-180 -150 -120 -90 -80 -70 -60 -50 -40 -30 -25 -20 -15 -10 -5 0 5 10 15 20 25 30 40 50 60 70 80 90 120 150 180</breakpoints>
+        <values>0.01 0.43 0.888 1.2 1.161 1.05 0.888 0.702 0.531 0.43 0.37 0.36 0.19 0.04 0.022 0.01 0.022 0.04 0.19 0.36 0.37 0.43 0.531 0.702 0.888 1.05 1.161 1.2 0.888 0.43 0.01</values>
+      </table>
+    </drag>
+    <lift>
+      <table>
+        <breakpoints of="alpha" unit="deg">-180 -150 -120 -90 -80 -70 -60 -50 -40 -30 -25 -20 -15 -10 -5 0 5 10 15 20 25 30 40 50 60 70 80 90 120 150 180</breakpoints>
+        <values>0 0.745 0.757 0 -0.294 -0.558 -0.745 -0.847 -0.847 -0.745 -0.795 -0.95 -1.03 -0.71 -0.356 0 0.356 0.71 1.03 0.95 0.795 0.745 0.847 0.847 0.745 0.558 0.294 0 -0.757 -0.745 0</values>
+      </table>
+    </lift>
+  </stabilizer>
+  <!-- Fin (NASA CR-166309 via MScSim): 3.0 m2 at SL 17.65 m, WL 6.93 m. MScSim's cx and cy of its local
+       sideslip are C_D and C_Y: C_Y falls with beta (wind from the right pushes the tail left); at beta = 0
+       it is -0.06, to the left, against what a camber meant to unload the tail rotor gives (README). Its cy
+       lists -90 deg twice, both 0: the duplicate is dropped. The tail rotor's blockage is left out. -->
+  <stabilizer name="fin" type="vertical">
+    <area unit="m2">3.0</area>
+    <aero_center unit="m">-8.98 0 -0.55</aero_center>
+    <drag>
+      <table>
+        <breakpoints of="beta" unit="deg">-90 -80 -70 -60 -50 -40 -30 -25 -20 -15 -10 -5 0 5 10 15 20 25 30 40 50 60 70 80 90</breakpoints>
+        <values>1.08 1.02 0.966 0.875 0.75 0.58 0.355 0.248 0.162 0.092 0.044 0.021 0.018 0.033 0.066 0.118 0.174 0.265 0.36 0.575 0.745 0.875 0.965 1.025 1.1</values>
+      </table>
+    </drag>
+    <side>
+      <table>
+        <breakpoints of="beta" unit="deg">-90 -80 -70 -60 -50 -40 -30 -25 -20 -15 -10 -5 0 5 10 15 20 25 30 40 50 60 70 80 90</breakpoints>
+        <values>0 0.17 0.32 0.48 0.63 0.8 0.89 0.89 0.82 0.61 0.38 0.16 -0.06 -0.28 -0.5 -0.73 -0.93 -1 -1 -0.88 -0.66 -0.46 -0.28 -0.12 0</values>
+      </table>
+    </side>
+  </stabilizer>
+  <!-- Landing gear (MScSim): two braked main wheels and a castering tail wheel. Friction as the C172's:
+       MScSim's mu_s 0.95, mu_k 0.75, mu_roll 0.02 on concrete_dry's 0.90, 0.75, 0.0135. -->
+  <wheel name="left-main" brake="controls/brake-left">
+    <attachment unit="m">1.09 -1.4 0</attachment>
+    <unloaded unit="m">1.09 -1.4 1.76</unloaded>
+    <stiffness unit="N/m">2.6e5</stiffness>
+    <damping unit="N*s/m">1.0e4</damping>
+    <friction_factor>1.05</friction_factor>
+    <rolling_factor>1.48</rolling_factor>
+  </wheel>
+  <wheel name="right-main" brake="controls/brake-right">
+    <attachment unit="m">1.09 1.4 0</attachment>
+    <unloaded unit="m">1.09 1.4 1.76</unloaded>
+    <stiffness unit="N/m">2.6e5</stiffness>
+    <damping unit="N*s/m">1.0e4</damping>
+    <friction_factor>1.05</friction_factor>
+    <rolling_factor>1.48</rolling_factor>
+  </wheel>
+  <wheel name="tail">
+    <attachment unit="m">-7.81 0 0</attachment>
+    <unloaded unit="m">-7.81 0 1.76</unloaded>
+    <stiffness unit="N/m">8.0e4</stiffness>
+    <damping unit="N*s/m">8.0e3</damping>
+    <friction_factor>1.05</friction_factor>
+    <rolling_factor>1.48</rolling_factor>
+    <caster/>
+  </wheel>
+  </components>
+</aircraft>
