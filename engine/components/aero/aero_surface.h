@@ -66,12 +66,13 @@ struct LocalFlow {
     AirAngles angles;
     double alpha = 0.0, beta = 0.0, qbar = 0.0, mach = 0.0;
 };
+// `wind_bas` is the velocity of the air at the point beyond the aircraft's wind (<local_wind>).
 inline LocalFlow local_flow(const FlightView& flight, const Vec3& r_bas, bool need_alpha = true,
-                            bool need_beta = true)
+                            bool need_beta = true, const Vec3& wind_bas = Vec3::Zero())
 {
     LocalFlow f;
     // Eq. 2.50: the air-relative velocity of the point; the air mass does not rotate with the body.
-    f.vel_bas = flight.vel_air_bas + flight.omg_rel_bas.cross(r_bas);
+    f.vel_bas = flight.vel_air_bas + flight.omg_rel_bas.cross(r_bas) - wind_bas;
     f.angles = air_angles(f.vel_bas);
     if (need_alpha)
         f.alpha = angle_of_attack(f.angles);
@@ -86,10 +87,10 @@ inline LocalFlow local_flow(const FlightView& flight, const Vec3& r_bas, bool ne
 // their sines and cosines: all a surface that makes drag alone needs (see drag_loads). The airspeed is
 // found as air_angles finds it, so that a surface gives the same loads whether or not its angles are
 // wanted as outputs.
-inline LocalFlow local_speed(const FlightView& flight, const Vec3& r_bas)
+inline LocalFlow local_speed(const FlightView& flight, const Vec3& r_bas, const Vec3& wind_bas = Vec3::Zero())
 {
     LocalFlow f;
-    f.vel_bas = flight.vel_air_bas + flight.omg_rel_bas.cross(r_bas);
+    f.vel_bas = flight.vel_air_bas + flight.omg_rel_bas.cross(r_bas) - wind_bas;
     const double u = f.vel_bas.x(), v = f.vel_bas.y(), w = f.vel_bas.z();
     const double uw = std::sqrt(u * u + w * w);
     f.angles.airspeed = std::sqrt(uw * uw + v * v);

@@ -3,6 +3,7 @@
 // whole area: the flow at the point is V_O + Ω × r (eq. 2.50), the loads are those of eq. 2.53-2.60.
 #include "components/aero/aero_surface.h"
 #include "components/aero/aircraft_aerodynamics.h"
+#include "components/aero/local_wind.h"
 
 #include <algorithm>
 
@@ -36,6 +37,7 @@ public:
         coefficients_.hold_constant_terms(ctx, tables_);
         ground_.read(node, ctx, hint);
         compressibility_.read(node);
+        wind_.read(node, ctx);
 
         const std::string prefix = "aero/" + name() + "/";
         loads_.declare(node, ctx, prefix);
@@ -52,8 +54,10 @@ public:
     void evaluate(const FlightView& flight, const ComponentIo& io, ForceMoment& out) const override
     {
         const bool need_alpha = uses_alpha_ || io.outputs_wanted, need_beta = uses_beta_ || io.outputs_wanted;
-        const LocalFlow flow = drag_only_ && !need_alpha && !need_beta ? local_speed(flight, r_ac_)
-                                                                         : local_flow(flight, r_ac_, need_alpha, need_beta);
+        const Vec3 wind = wind_.present() ? wind_.velocity_bas(io.signals) : Vec3::Zero();
+        const LocalFlow flow = drag_only_ && !need_alpha && !need_beta
+                                   ? local_speed(flight, r_ac_, wind)
+                                   : local_flow(flight, r_ac_, need_alpha, need_beta, wind);
         CoefficientInputs in = coefficient_inputs(flow, io.signals);
         const double rate_scale = length_ / (2.0 * std::max(flow.angles.airspeed, min_airspeed_));
         for (int i = 0; i < 3; ++i)
@@ -86,6 +90,7 @@ private:
     CoefficientSet coefficients_;
     GroundEffect ground_;
     Compressibility compressibility_;
+    LocalWind wind_;
     LoadSignals loads_;
     SignalId out_alpha_ = 0, out_beta_ = 0, out_airspeed_ = 0;
 };

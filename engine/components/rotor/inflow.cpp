@@ -61,6 +61,18 @@ double momentum_inflow_target(const InflowProblem& pb, double lambda_m, double t
     return sign * target;
 }
 
+double dynamic_inflow_rate(const InflowProblem& pb, double lambda_m, double thrust)
+{
+    const double sign = thrust < 0.0 ? -1.0 : 1.0;
+    const double mu_z = sign * pb.mu_z, lm = sign * lambda_m, half_ct = 0.5 * sign * thrust;
+    const double w = descent_weight(pb.mu, mu_z);
+    const double v = std::hypot(pb.mu, mu_z - lm);
+    double forcing = 2.0 * (1.0 - w) * half_ct - 2.0 * v * lm;
+    if (w > 0.0)
+        forcing += 2.0 * v * w * axial_inflow(mu_z, std::sqrt(half_ct));
+    return sign * 3.0 * std::numbers::pi / 8.0 * forcing;
+}
+
 InflowSolution solve_inflow(const InflowProblem& pb)
 {
     auto residual = [&](double lm) { return lm - momentum_inflow_target(pb, lm, inflow_thrust(pb, lm)); };

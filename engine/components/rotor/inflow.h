@@ -50,6 +50,11 @@ struct InflowSolution {
 // eq. 2.90 written as λ_m = C_T/(2·√(μ² + (μ_z − λ_m)²)).
 double momentum_inflow_target(const InflowProblem& problem, double lambda_m, double thrust);
 
+// Pitt and Peters' uniform dynamic inflow, (8/3π)·dλ_m/dΨ = 2V'·(target − λ_m), written without dividing
+// by the mass-flow velocity V' = √(μ² + (μ_z − λ_m)²) so that it stays finite where V' = 0 (a rotor
+// started with no inflow). Returns dλ_m/dΨ; its time constant in hover is (8/3π)/(4·λ·Ω) seconds.
+double dynamic_inflow_rate(const InflowProblem& problem, double lambda_m, double thrust);
+
 // C_T at λ_m, with the ground effect's λ_i = k·λ_m.
 double inflow_thrust(const InflowProblem& problem, double lambda_m);
 

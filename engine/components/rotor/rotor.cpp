@@ -25,7 +25,8 @@ public:
             if (!(ratio > 0.0) || !std::isfinite(ratio))
                 g->fail("<gear_ratio> (the rotor's speed over the shaft's) must be positive and finite");
         }
-        ctx.attach_shaft(node, node.required_attribute("shaft"), {ratio, model_.polar_inertia, model_.spin_bas});
+        ctx.attach_shaft(node, node.required_attribute("shaft"),
+                         {ratio, model_.polar_inertia, model_.spin_bas, ShaftAttachment::Role::rotor});
         collective_ = ctx.read_signal(node, node.required_attribute("collective"));
         if (!tail) {
             cyclic_lateral_ = ctx.read_signal(node, node.required_attribute("cyclic_lateral"));
@@ -63,6 +64,7 @@ public:
         out_.lambda = out("inflow-ratio", dim::none, "λ = (w − v_i0)/(ΩR) (eq. 2.122)");
         out_.lambda_1c = out("inflow-1c", dim::none, "Glauert's λ_1c (eq. 2.92-2.93)");
         out_.mu = out("advance-ratio", dim::none, "μ = u_cw/(ΩR) (eq. 2.121)");
+        out_.wake_skew = out("wake-skew", dim::angle, "the wake's angle from the shaft, χ (eq. 2.94)");
         out_.iterations = out("inflow-iterations", dim::none, "Newton iterations of the quasi-steady inflow (0 if dynamic)");
         for (int i = 0; i < 3; ++i) {
             out_.force[i] = ctx.add_output(node, p + "force-" + "xyz"[i], dim::force, "its force, body axes");
@@ -117,6 +119,7 @@ public:
         w[out_.lambda] = r.mu_z - r.lambda_i;
         w[out_.lambda_1c] = r.lambda_1c;
         w[out_.mu] = r.mu;
+        w[out_.wake_skew] = r.wake_skew;
         w[out_.iterations] = r.inflow_iterations;
         for (int i = 0; i < 3; ++i) {
             w[out_.force[i]] = out.for_bas[i];
@@ -130,7 +133,7 @@ private:
     SignalId collective_ = none, cyclic_lateral_ = none, cyclic_longitudinal_ = none;
     struct Outputs {
         SignalId thrust, torque, power, speed, speed_ratio, ct, cq, coning, tilt_aft, tilt_right, beta_1c, beta_1s;
-        SignalId induced, lambda, lambda_1c, mu, iterations;
+        SignalId induced, lambda, lambda_1c, mu, wake_skew, iterations;
         SignalId force[3], moment[3];
     } out_{};
 };

@@ -72,13 +72,8 @@ RotorPoint evaluate_rotor(const RotorModel& m, const RotorInput& in)
     }
     const double lambda_i = ground_effect_factor(problem.height_over_radius, flow.mu, lambda_m) * lambda_m;
     const double ct_disc = inflow_thrust(problem, lambda_m), ct = b2 * ct_disc;
-    if (m.inflow == RotorModel::Inflow::dynamic) {
-        // First-order (Pitt-Peters uniform) inflow: τ = (8/3π)/(4·Ω·V'), V' the mass-flow velocity.
-        const double target = momentum_inflow_target(problem, lambda_m, ct_disc);
-        const double v = std::max(std::hypot(flow.mu, mu_z - lambda_m), 0.01);
-        const double tau = 8.0 / (3.0 * std::numbers::pi) / (4.0 * omega * v);
-        out.induced_velocity_rate = (target - lambda_m) * tip_speed / tau;
-    }
+    if (m.inflow == RotorModel::Inflow::dynamic) // dv_m/dt = ΩR·Ω·dλ_m/dΨ
+        out.induced_velocity_rate = tip_speed * omega * dynamic_inflow_rate(problem, lambda_m, ct_disc);
     flow.lambda = mu_z - lambda_i; // eq. 2.122
     flow.lambda_1c = m.glauert ? glauert_lambda_1c(lambda_i, flow.mu, mu_z) : 0.0;
 
@@ -126,6 +121,7 @@ RotorPoint evaluate_rotor(const RotorModel& m, const RotorInput& in)
     out.lambda_i = lambda_i;
     out.lambda_1c = flow.lambda_1c;
     out.lambda_m = lambda_m;
+    out.wake_skew = std::atan2(flow.mu, lambda_i - mu_z);
     out.flapping = flap;
     if (!out.inflow_converged) {
         const double nan = std::numeric_limits<double>::quiet_NaN();
