@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
-<!-- Sikorsky UH-60A Black Hawk for Kestrel: the airframe (fuselage, stabilator, fin, landing gear), the
-     control rigging and the stabilator schedule. The main and tail rotors, the shaft, the turboshafts
-     and the governor are added below, at the place marked for them.
+<!-- Sikorsky UH-60A Black Hawk for Kestrel: main and tail rotors on one drivetrain with two turboshafts
+     and a governor, the fuselage, stabilator and fin in the main rotor's wash, the landing gear, the
+     control rigging and the stabilator schedule.
      Sources (README.md beside this file says where each value came from): GenHel, NASA CR-166309, and
      NASA TM-85890, as MScSim lists them (marek-cel/mscsim data/fdm/uh60/uh60_fdm.xml and marek-cel/mscsim-docs);
      the flight-test conditions, stabilator schedule and control rigging of NASA TM-88360 (Ballin, 1987).
@@ -13,7 +13,7 @@
 <aircraft name="Sikorsky UH-60A">
   <description>Utility helicopter, 4-blade articulated main rotor (counter-clockwise seen from above),
     canted tail rotor on the right of the pylon, two T700-GE-700 turboshafts, airspeed-scheduled
-    stabilator. This file holds the airframe; the rotors and drivetrain are still to come.</description>
+    stabilator.</description>
   <mass>
     <!-- The flight test's 16 000 lb at its centre of mass, FS 351.0 in, WL 231.5 in (NASA TM-88360):
          x = -(351.0 in x 0.0254 - 8.67) = -(8.9154 - 8.67) = -0.2454 m,
@@ -88,10 +88,12 @@
        clamp.
        theta_0 = 9.9 deg + 16 deg x collective: collective pitch at the blade cuff. -->
   <table name="main-rotor-collective" unit="deg"><breakpoints of="controls/collective">0 1</breakpoints><values>9.9 25.9</values></table>
-  <!-- theta_1s = 2.1 deg + 2.88 deg/in x_b': positive tilts the disc aft (aft stick). The 2.1 deg is the
-       centre of MScSim's asymmetric range, +12.3 deg full forward ... -16.5 deg full aft, with its sign
-       turned to this convention: -12.3 deg full forward ... +16.5 deg full aft, 28.8 deg = 10 in x 2.88 deg/in. -->
-  <table name="main-rotor-cyclic-longitudinal" unit="deg"><breakpoints of="fcs/mixed-longitudinal" unit="in">-10 10</breakpoints><values>-26.7 30.9</values></table>
+  <!-- theta_1s = -2.1 deg + 2.88 deg/in x_b': positive tilts the disc aft (aft stick). MScSim's range is
+       12.3 deg one way and 16.5 deg the other, 28.8 deg = 10 in x 2.88 deg/in, centred 2.1 deg off; the
+       larger part is taken as the forward one (-16.5 deg full forward ... +12.3 deg full aft), as a
+       helicopter is rigged for its top speed. The other reading, 2.1 deg aft at mid stick, puts the
+       hover trim 17 % of travel forward of the flight test (aircraft/uh60/README.md). -->
+  <table name="main-rotor-cyclic-longitudinal" unit="deg"><breakpoints of="fcs/mixed-longitudinal" unit="in">-10 10</breakpoints><values>-30.9 26.7</values></table>
   <!-- theta_1c = -1.60 deg/in x_a': right stick gives a negative theta_1c, which tilts this
        counter-clockwise rotor's disc to the right. -->
   <table name="main-rotor-cyclic-lateral" unit="deg"><breakpoints of="fcs/mixed-lateral" unit="in">-10 10</breakpoints><values>16 -16</values></table>
@@ -114,12 +116,116 @@
   <!-- Travel: up -30 deg, down +35 deg (UH-60 operator's manual, via MScSim). -->
   <limiter name="stabilator-travel" output="fcs/stabilator" unit="deg"><input>fcs/stabilator-command</input><min>-30</min><max>35</max></limiter>
 
-  <!-- ===== ROTORS AND DRIVETRAIN GO HERE =====
-       The <shaft>, the governor, the two turboshafts (reading controls/engine-1-failed and -2-failed),
-       the main rotor (reading fcs/main-rotor-collective, -cyclic-longitudinal, -cyclic-lateral) and the
-       tail rotor (reading fcs/tail-rotor-collective). They stand below the rigging they read and above
-       the airframe, so that rotor wash on the fuselage and tail can later read the rotors' outputs.
-       ================================================================= -->
+  <!-- The drivetrain: one shaft at the main rotor's speed, counter-clockwise seen from above (its spin
+       vector up). Its inertia is the transmission's and the tail drive's, referred to the main rotor:
+       500 kg m2 is engineering judgement (the data give none); the blades' own polar inertia comes with
+       the rotor, and the engines' power turbines are left out, being behind their freewheels. -->
+  <shaft name="rotor" rotation="clockwise">
+    <direction>0 0 -1</direction>
+    <inertia unit="kg*m2">500</inertia>
+    <initial_rpm>258</initial_rpm>
+  </shaft>
+  <!-- Governor: holds 100 % (258 rpm, uh60-checks.md). Gains are engineering judgement: 0.25 of the
+       demand per rad/s of droop, integral 0.12 per rad. -->
+  <governor name="governor" shaft="rotor">
+    <reference_rpm>258</reference_rpm>
+    <proportional unit="s/rad">0.25</proportional>
+    <integral unit="1/rad">0.12</integral>
+    <initial_demand>0.6</initial_demand>
+  </governor>
+  <!-- Two T700-GE-700, 1163 kW each at sea level (uh60-data.md, Jane's), SFC 294.41 g/(kW h) at
+       intermediate power. The lapse and the 0.5 s spool time are the component's stated defaults. -->
+  <turboshaft name="engine-1" shaft="rotor" demand="propulsion/governor/demand" failed="controls/engine-1-failed">
+    <rated_power unit="kW">1163</rated_power>
+    <specific_fuel_consumption unit="g/kW*h">294.41</specific_fuel_consumption>
+  </turboshaft>
+  <turboshaft name="engine-2" shaft="rotor" demand="propulsion/governor/demand" failed="controls/engine-2-failed">
+    <rated_power unit="kW">1163</rated_power>
+    <specific_fuel_consumption unit="g/kW*h">294.41</specific_fuel_consumption>
+  </turboshaft>
+  <!-- Accessories: about 66 hp (uh60-flight-test.md). -->
+  <shaft_load name="accessories" shaft="rotor">
+    <power unit="hp">66</power>
+  </shaft_load>
+  <!-- Main rotor (GenHel, NASA CR-166309, via uh60-data.md). Profile drag 0.010, the top of
+       uh60-checks.md's 0.008-0.010 (the source's 0.001 is not used). The twist is the straight line
+       fitted to the data's twist table by least squares weighted by (r/R)^2, the span's weight in the
+       thrust: -14.6 deg from root to tip, zero at r/R = 0.12, the cuff where the collective is
+       measured (-9.2 deg at 0.75 R; the table has -9.65). -->
+  <main_rotor name="main-rotor" shaft="rotor" rotation="counterclockwise"
+              collective="fcs/main-rotor-collective" cyclic_lateral="fcs/main-rotor-cyclic-lateral"
+              cyclic_longitudinal="fcs/main-rotor-cyclic-longitudinal">
+    <hub unit="m">0 0 -1.62</hub>
+    <shaft_inclination unit="deg">3</shaft_inclination>
+    <blades>4</blades>
+    <radius unit="m">8.18</radius>
+    <chord unit="m">0.53</chord>
+    <hinge_offset unit="m">0.38</hinge_offset>
+    <blade_mass unit="kg">116.5</blade_mass>
+    <blade_first_moment unit="kg*m">385.66</blade_first_moment>
+    <blade_inertia unit="kg*m2">2050.81</blade_inertia>
+    <lift_slope unit="1/rad">5.73</lift_slope>
+    <tip_loss>0.97</tip_loss>
+    <profile_drag>0.010</profile_drag>
+    <twist unit="deg">-14.6</twist>
+    <twist_reference>0.12</twist_reference>
+    <nominal_rpm>258</nominal_rpm>
+    <hub_inertia unit="kg*m2">500</hub_inertia>
+  </main_rotor>
+  <!-- Tail rotor (uh60-data.md): canted 20 deg from the vertical, so its axes are rolled 70 deg and its
+       thrust points right and up. 1191 rpm at 100 % main-rotor speed: gear ratio 124.62/27.0. Its
+       blades are taken as uniform rods of the source's 5.0 kg (no inertia is given), its twist -18 deg
+       from the root, where the rigging gives its pitch. It turns with its top blade going aft
+       (counter-clockwise seen from its thrust side): engineering judgement, the data do not say. Its
+       inflow is solved at each evaluation: its dynamic time constant, under 5 ms at 150 kt, would be
+       the step's limit. -->
+  <tail_rotor name="tail-rotor" shaft="rotor" rotation="counterclockwise" collective="fcs/tail-rotor-collective"
+              inflow="quasi-steady">
+    <hub unit="m">-9.92 0.35 -1.87</hub>
+    <cant unit="deg">70</cant>
+    <gear_ratio>4.61556</gear_ratio>
+    <blades>4</blades>
+    <radius unit="m">1.675</radius>
+    <chord unit="m">0.25</chord>
+    <blade_mass unit="kg">5.0</blade_mass>
+    <lift_slope unit="1/rad">5.73</lift_slope>
+    <tip_loss>0.92</tip_loss>
+    <profile_drag>0.010</profile_drag>
+    <twist unit="deg">-18</twist>
+    <nominal_rpm>1190</nominal_rpm>
+  </tail_rotor>
+  <!-- The main rotor's wash on the fuselage: GenHel's EKZWF (uh60-data.md) of the wake skew χ and the
+       longitudinal flapping (its A1F, taken as the disc's aft tilt), times the rotor's induced velocity,
+       blowing down body z. GenHel's EKXWF is left out: the data do not say which way its longitudinal
+       part points. -->
+  <table name="fuselage-wash-factor">
+    <breakpoints of="rotor/main-rotor/wake-skew" unit="deg">0 10 20 30 40 50 60 70 80 90 100</breakpoints>
+    <breakpoints of="rotor/main-rotor/flapping-aft" unit="deg">-6 0 6</breakpoints>
+    <values>
+      1.110 1.120 1.150
+      1.090 1.120 1.150
+      1.080 1.120 1.150
+      1.065 1.120 1.150
+      1.050 1.120 1.160
+      1.040 1.120 1.170
+      1.020 1.120 1.180
+      1.010 1.120 1.220
+      1.000 1.110 1.160
+      0.880 0.960 0.980
+      0.600 0.600 0.600
+    </values>
+  </table>
+  <product name="fuselage-wash" unit="m/s"><input>fcs/fuselage-wash-factor</input><input>rotor/main-rotor/induced-velocity</input></product>
+  <!-- The wash on the stabilator, from the wake's geometry (engineering judgement; the data give no
+       table): the stabilator lies 9.12 m behind the shaft, 1.80 m below the hub, just outside the disc
+       (R = 8.18 m) in hover. The wake, skewed aft by χ, covers it once 1.80 m·tan χ > 9.12 − 8.18 m, that
+       is from χ ≈ 28°; the edge is spread over 22-32°. Inside, the wash is the contracting wake's
+       1 + z/√(R² + z²) = 1.2 times the induced velocity at that depth. -->
+  <table name="stabilator-wash-factor">
+    <breakpoints of="rotor/main-rotor/wake-skew" unit="deg">0 22 32 90</breakpoints>
+    <values>0 0 1.2 1.2</values>
+  </table>
+  <product name="stabilator-wash" unit="m/s"><input>fcs/stabilator-wash-factor</input><input>rotor/main-rotor/induced-velocity</input></product>
 
   <!-- Fuselage: GenHel's D/q, L/q, M/q of alpha_WF and their sideslip increments, and Y/q, R/q, N/q of
        sideslip (NASA CR-166309, via MScSim), in ft2 and ft3, times 0.3048^2 and 0.3048^3 exactly: with an
@@ -133,6 +239,7 @@
     <length unit="m">1</length>
     <!-- SL 8.78 m, WL 5.94 m (MScSim's XML has x = +0.11, a sign slip: README) -->
     <aero_center unit="m">-0.11 0 0.44</aero_center>
+    <local_wind z="fcs/fuselage-wash"/>
     <drag>
       <!-- dqfmp: GenHel ft2 x 0.09290304 -->
       <table>
@@ -198,6 +305,7 @@
     <area unit="m2">4.18</area>
     <aero_center unit="m">-9.12 0 0.18</aero_center>
     <incidence signal="fcs/stabilator"/>
+    <local_wind z="fcs/stabilator-wash"/>
     <drag>
       <table>
         <breakpoints of="alpha" unit="deg">-180 -150 -120 -90 -80 -70 -60 -50 -40 -30 -25 -20 -15 -10 -5 0 5 10 15 20 25 30 40 50 60 70 80 90 120 150 180</breakpoints>
@@ -212,8 +320,9 @@
     </lift>
   </stabilizer>
   <!-- Fin (NASA CR-166309 via MScSim): 3.0 m2 at SL 17.65 m, WL 6.93 m. MScSim's cx and cy of its local
-       sideslip are C_D and C_Y: C_Y falls with beta (wind from the right pushes the tail left); at beta = 0
-       it is -0.06, to the left, against what a camber meant to unload the tail rotor gives (README). Its cy
+       sideslip are C_D and C_Y: C_Y falls with beta (wind from the right pushes the tail left). The side
+       force is the documentation's table (mscsim-docs), the mirror of MScSim's XML: +0.06 at beta = 0, to
+       the right, as the fin's camber is meant to unload the tail rotor in forward flight (README). Its cy
        lists -90 deg twice, both 0: the duplicate is dropped. The tail rotor's blockage is left out. -->
   <stabilizer name="fin" type="vertical">
     <area unit="m2">3.0</area>
@@ -227,7 +336,7 @@
     <side>
       <table>
         <breakpoints of="beta" unit="deg">-90 -80 -70 -60 -50 -40 -30 -25 -20 -15 -10 -5 0 5 10 15 20 25 30 40 50 60 70 80 90</breakpoints>
-        <values>0 0.17 0.32 0.48 0.63 0.8 0.89 0.89 0.82 0.61 0.38 0.16 -0.06 -0.28 -0.5 -0.73 -0.93 -1 -1 -0.88 -0.66 -0.46 -0.28 -0.12 0</values>
+        <values>0 0.12 0.28 0.46 0.66 0.88 1 1 0.93 0.73 0.5 0.28 0.06 -0.16 -0.38 -0.61 -0.82 -0.89 -0.89 -0.8 -0.63 -0.48 -0.32 -0.17 0</values>
       </table>
     </side>
   </stabilizer>

@@ -137,15 +137,15 @@ TEST_CASE("the UH-60A rigging: pilot inputs through the mixing to the four blade
     };
     // 1: x_c = 3 in, x_b = 2 in, x_a = -3 in, x_p = 1.345 in;
     //    x_p' = 1.345 - 0.289·3 = 0.478, x_b' = 2 - 0.164·3 - 0.575·1.345 = 0.734625, x_a' = -3 - 0.16·3 = -3.48;
-    //    θ0 = 9.9 + 16·0.8 = 22.7, θ1s = 2.1 + 2.88·0.734625 = 4.21572, θ1c = -1.6·-3.48 = 5.568,
+    //    θ0 = 9.9 + 16·0.8 = 22.7, θ1s = -2.1 + 2.88·0.734625 = 0.01572, θ1c = -1.6·-3.48 = 5.568,
     //    θ_TR = 15 - 5.54·0.478 = 12.35188.
     // 2: full forward, right and left pedal, collective low: x_c = -4, x_b = -5, x_a = 5, x_p = -2.69;
     //    x_p' = -2.69 + 1.156 = -1.534, x_b' = -5 + 0.656 + 1.54675 = -2.79725, x_a' = 5 + 0.64 = 5.64;
-    //    θ0 = 11.5, θ1s = 2.1 - 8.05608 = -5.95608, θ1c = -9.024, θ_TR = 15 + 8.49836 = 23.49836.
+    //    θ0 = 11.5, θ1s = -2.1 - 8.05608 = -10.15608, θ1c = -9.024, θ_TR = 15 + 8.49836 = 23.49836.
     // 3: as 2, with the inputs past their stops: the same.
-    for (const Case& c : {Case{0.8, 0.4, -0.6, 0.5, 22.7, 4.21572, 5.568, 12.35188},
-                          Case{0.1, -1.0, 1.0, -1.0, 11.5, -5.95608, -9.024, 23.49836},
-                          Case{0.1, -1.3, 1.2, -2.0, 11.5, -5.95608, -9.024, 23.49836}}) {
+    for (const Case& c : {Case{0.8, 0.4, -0.6, 0.5, 22.7, 0.01572, 5.568, 12.35188},
+                          Case{0.1, -1.0, 1.0, -1.0, 11.5, -10.15608, -9.024, 23.49836},
+                          Case{0.1, -1.3, 1.2, -2.0, 11.5, -10.15608, -9.024, 23.49836}}) {
         INFO("collective " << c.collective << ", longitudinal " << c.longitudinal << ", lateral " << c.lateral
                            << ", pedal " << c.pedal);
         set("controls/collective", c.collective);
@@ -163,7 +163,7 @@ TEST_CASE("the UH-60A rigging: pilot inputs through the mixing to the four blade
     set("controls/collective", 0.5);
     CHECK(sim.signal(*v->signals.find("fcs/mixed-longitudinal")) == 0.0);
     CHECK(angle("fcs/main-rotor-collective") == Approx(17.9).epsilon(1e-12));
-    CHECK(angle("fcs/main-rotor-cyclic-longitudinal") == Approx(2.1).epsilon(1e-12));
+    CHECK(angle("fcs/main-rotor-cyclic-longitudinal") == Approx(-2.1).epsilon(1e-12));
     CHECK(angle("fcs/main-rotor-cyclic-lateral") == Approx(0.0).margin(1e-12));
     CHECK(angle("fcs/tail-rotor-collective") == Approx(15.0).epsilon(1e-12));
     CHECK(sim.signal(*v->signals.find("fcs/stick-pedal")) == Approx(0.0).margin(1e-15));
@@ -195,7 +195,7 @@ TEST_CASE("the UH-60A stabilator follows the flight test's schedule, held at its
     CHECK(p.signal("fcs/stabilator") / deg == Approx(-30.0).epsilon(1e-12));
 }
 
-TEST_CASE("the UH-60A airframe without rotors falls as a brick and lands on its wheels", "[uh60]")
+TEST_CASE("the UH-60A dropped with its collective down lands on its wheels and rests there", "[uh60]")
 {
     const auto v = uh60();
     Simulation sim(v, Environment{}, 0.005);
@@ -207,10 +207,14 @@ TEST_CASE("the UH-60A airframe without rotors falls as a brick and lands on its 
     CHECK(sim.signal(*v->signals.find("gear/left-main/on-ground")) == 1.0);
     CHECK(sim.signal(*v->signals.find("gear/tail/on-ground")) == 1.0);
     CHECK(sim.signal(*v->signals.find("limits/structure-contact")) == 0.0);
-    // Parked: the three tyres carry the weight.
+    // At rest: the three tyres and the rotors' flat-pitch thrust, less the wash on the airframe, carry
+    // the weight.
     const double weight = v->mass.mass * sim.signal(*v->signals.find("gravity/magnitude"));
-    double normal = 0.0;
+    double up = 0.0;
     for (const char* wheel : {"left-main", "right-main", "tail"})
-        normal += sim.signal(*v->signals.find(std::string("gear/") + wheel + "/normal-force"));
-    CHECK(normal == Approx(weight).epsilon(0.01));
+        up += sim.signal(*v->signals.find(std::string("gear/") + wheel + "/normal-force"));
+    for (const char* force : {"rotor/main-rotor/force-z", "rotor/tail-rotor/force-z", "aero/force-z"})
+        up -= sim.signal(*v->signals.find(force));
+    CHECK(up == Approx(weight).epsilon(0.01));
+    CHECK(std::abs(sim.signal(*v->signals.find("velocity/w"))) < 0.05);
 }

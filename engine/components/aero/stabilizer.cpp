@@ -7,6 +7,7 @@
 // every evaluation.
 #include "components/aero/aero_surface.h"
 #include "components/aero/aircraft_aerodynamics.h"
+#include "components/aero/local_wind.h"
 #include "xml/units.h"
 
 #include <cmath>
@@ -72,6 +73,7 @@ public:
         coefficients_.hold_constant_terms(ctx, tables_); // the elevator's or rudder's terms
         ground_.read(node, ctx, hint);
         compressibility_.read(node);
+        wind_.read(node, ctx);
 
         const std::string prefix = "aero/" + name() + "/";
         loads_.declare(node, ctx, prefix);
@@ -97,8 +99,9 @@ public:
     void evaluate(const FlightView& flight, const ComponentIo& io, ForceMoment& out) const override
     {
         // The horizontal tail's tables see its α through the downwash, the fin's through its β.
+        const Vec3 wind = wind_.present() ? wind_.velocity_bas(io.signals) : Vec3::Zero();
         const LocalFlow flow = local_flow(flight, r_ac_, horizontal_ || uses_alpha_ || io.outputs_wanted,
-                                          uses_beta_ || io.outputs_wanted);
+                                          uses_beta_ || io.outputs_wanted, wind);
         CoefficientInputs in = coefficient_inputs(flow, io.signals);
         double downwash = 0.0;
         if (horizontal_) {
@@ -137,6 +140,7 @@ public:
     }
 
 private:
+    LocalWind wind_;
     bool horizontal_ = true;
     double area_ = 0.0, incidence_ = 0.0, downwash_gradient_ = 0.0;
     bool has_incidence_signal_ = false; // i_h = incidence_ + that signal
