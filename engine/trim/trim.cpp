@@ -169,7 +169,7 @@ TrimResult trim(Simulation& sim, const InitialConditions& base, const TrimTarget
     res.residuals = problem.residual_names();
     std::size_t worst = 0;
     for (std::size_t i = 0; i < res.residuals.size(); ++i) {
-        res.residuals[i].value = rep.r[static_cast<Eigen::Index>(i)];
+        res.residuals[i].value = rep.r[static_cast<Eigen::Index>(i)] / problem.residual_scale(static_cast<Eigen::Index>(i));
         if (std::abs(res.residuals[i].value) > std::abs(res.residuals[worst].value))
             worst = i;
     }

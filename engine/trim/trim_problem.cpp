@@ -167,6 +167,11 @@ TrimProblem::TrimProblem(Simulation& sim, const InitialConditions& base, const T
         residuals_.push_back({names[i], i < 3 ? dim::acceleration : dim::angular_acceleration, 0.0});
     for (std::size_t i : trimmed_states_)
         residuals_.push_back({states[i].name + "-dot", states[i].dim / dim::time, 0.0});
+    // A state far larger than one SI unit (an engine's power in watts) is balanced relative to its
+    // size: left in SI, its residual would outweigh the accelerations by many orders of magnitude in
+    // the least squares, and the solve stalls on the others.
+    for (std::size_t i : trimmed_states_)
+        state_scale_.push_back(std::abs(base_states_[i]) > 1e3 ? 1.0 / std::abs(base_states_[i]) : 1.0);
     if (climb_constraint_)
         residuals_.push_back({"velocity/climb-rate", dim::velocity, 0.0});
     if (beta_constraint_)
@@ -276,8 +281,8 @@ bool TrimProblem::residual(const Eigen::VectorXd& z, Eigen::VectorXd& r)
     Eigen::Index i = 0;
     for (int row : rows_)
         r[i++] = all[row];
-    for (std::size_t s : trimmed_states_)
-        r[i++] = xdot_[rigid::count + s];
+    for (std::size_t k = 0; k < trimmed_states_.size(); ++k)
+        r[i++] = xdot_[rigid::count + trimmed_states_[k]] * state_scale_[k];
     if (climb_constraint_)
         r[i++] = -f.vel_ned.z() - target_.climb_rate;
     if (beta_constraint_)
@@ -322,6 +327,12 @@ void TrimProblem::bracket_ground_height(Eigen::VectorXd& z)
         }
     }
     z[height_index_] = 0.5 * (lo + hi);
+}
+
+double TrimProblem::residual_scale(Eigen::Index i) const
+{
+    const auto k = i - static_cast<Eigen::Index>(rows_.size());
+    return k >= 0 && k < static_cast<Eigen::Index>(state_scale_.size()) ? state_scale_[static_cast<std::size_t>(k)] : 1.0;
 }
 
 } // namespace kestrel

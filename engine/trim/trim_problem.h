@@ -37,6 +37,8 @@ public:
     Eigen::Index residual_count() const { return static_cast<Eigen::Index>(residuals_.size()); }
     double airspeed() const { return airspeed_; }
     double tolerance() const { return tolerance_; }
+    // What residual i is multiplied by in the solve (1 but for large states); divide to report it in SI.
+    double residual_scale(Eigen::Index i) const;
     TrimTarget::Unknowns unknowns_kind() const { return attitude_ ? TrimTarget::Unknowns::attitude
                                                                   : TrimTarget::Unknowns::air_angles; }
 
@@ -70,6 +72,7 @@ private:
     bool climb_constraint_ = false, beta_constraint_ = false;
     std::vector<int> rows_; // which of u̇ v̇ ẇ ṗ q̇ ṙ are residuals
     std::vector<double> xdot_;
+    std::vector<double> state_scale_; // of each trimmed state's residual (see the constructor)
 };
 
 } // namespace kestrel

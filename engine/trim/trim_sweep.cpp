@@ -173,8 +173,16 @@ std::vector<TrimSweepPoint> trim_sweep(Simulation& sim, const InitialConditions&
     for (std::size_t i = 0; i < sweep.values.size(); ++i) {
         TrimSweepPoint p;
         p.value = sweep.values[i];
+        const TrimTarget point = swept_target(fixed, sweep.quantity, sweep.si(i));
         try {
-            p.result = trim(sim, base, swept_target(fixed, sweep.quantity, sweep.si(i)), start_time, last_solution);
+            p.result = trim(sim, base, point, start_time, last_solution);
+            // A solve continued from a neighbour can stall where the script's own first guess does not
+            // (a kink of a table or a limit between the two): then try that guess too.
+            if (!p.result.ok && !last_solution.empty()) {
+                TrimResult fresh = trim(sim, base, point, start_time, {});
+                if (fresh.ok)
+                    p.result = std::move(fresh);
+            }
         } catch (const std::invalid_argument& e) {
             p.result = TrimResult{};
             p.result.message = e.what();
