@@ -65,6 +65,7 @@ public:
         out_.lambda_1c = out("inflow-1c", dim::none, "Glauert's λ_1c (eq. 2.92-2.93)");
         out_.mu = out("advance-ratio", dim::none, "μ = u_cw/(ΩR) (eq. 2.121)");
         out_.wake_skew = out("wake-skew", dim::angle, "the wake's angle from the shaft, χ (eq. 2.94)");
+        out_.lock = out("lock-number", dim::none, "γ = ρ·a·c·R⁴/J_B at the local density");
         out_.iterations = out("inflow-iterations", dim::none, "Newton iterations of the quasi-steady inflow (0 if dynamic)");
         for (int i = 0; i < 3; ++i) {
             out_.force[i] = ctx.add_output(node, p + "force-" + "xyz"[i], dim::force, "its force, body axes");
@@ -121,6 +122,7 @@ public:
         w[out_.mu] = r.mu;
         w[out_.wake_skew] = r.wake_skew;
         w[out_.iterations] = r.inflow_iterations;
+        w[out_.lock] = r.lock_number;
         for (int i = 0; i < 3; ++i) {
             w[out_.force[i]] = out.for_bas[i];
             w[out_.moment[i]] = out.mom_bas[i];
@@ -133,7 +135,7 @@ private:
     SignalId collective_ = none, cyclic_lateral_ = none, cyclic_longitudinal_ = none;
     struct Outputs {
         SignalId thrust, torque, power, speed, speed_ratio, ct, cq, coning, tilt_aft, tilt_right, beta_1c, beta_1s;
-        SignalId induced, lambda, lambda_1c, mu, wake_skew, iterations;
+        SignalId induced, lambda, lambda_1c, mu, wake_skew, lock, iterations;
         SignalId force[3], moment[3];
     } out_{};
 };

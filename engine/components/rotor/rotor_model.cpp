@@ -122,6 +122,7 @@ RotorPoint evaluate_rotor(const RotorModel& m, const RotorInput& in)
     out.lambda_1c = flow.lambda_1c;
     out.lambda_m = lambda_m;
     out.wake_skew = std::atan2(flow.mu, lambda_i - mu_z);
+    out.lock_number = blade.lock;
     out.flapping = flap;
     if (!out.inflow_converged) {
         const double nan = std::numeric_limits<double>::quiet_NaN();

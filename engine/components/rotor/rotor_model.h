@@ -63,6 +63,7 @@ struct RotorPoint {
     double thrust = 0.0;          // along −z of the control axes [N]
     double thrust_coefficient = 0.0, torque_coefficient = 0.0;
     double mu = 0.0, mu_z = 0.0, lambda_i = 0.0, lambda_1c = 0.0, lambda_m = 0.0;
+    double lock_number = 0.0;     // γ at this density
     double wake_skew = 0.0;       // χ = atan(μ/(λ_i − μ_z)) (eq. 2.94), 0 in hover, π/2 edgewise
     Flapping flapping;            // in the control-wind axes
     double disc_tilt_aft = 0.0, disc_tilt_right = 0.0; // the disc against the rotor axes (the shaft) [rad]
