@@ -11,5 +11,5 @@ out=$("$1/tools/bench/count_instructions" --steps 20 --probe "$2")
 rc=$?
 echo "$out"
 [ "$rc" -le 1 ] || exit 1
-rows=$(echo "$out" | grep -cE '^(sphere|c172|csv) +[0-9]+ +[0-9]+  per (RK4 step|CSV value), (within|OVER)$')
-[ "$rows" -eq 3 ] || { echo "expected a row for each of sphere, c172 and csv, found $rows"; exit 1; }
+rows=$(echo "$out" | grep -cE '^(sphere|c172|uh60|csv) +[0-9]+ +[0-9]+  per (RK4 step|CSV value), (within|OVER)$')
+[ "$rows" -eq 4 ] || { echo "expected a row for each of sphere, c172, uh60 and csv, found $rows"; exit 1; }

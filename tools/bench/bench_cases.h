@@ -17,10 +17,12 @@ struct BenchCase {
     const char* script; // relative to the source folder
 };
 
-// The NASA sphere of check case 6 and the C172 in cruise.
+// The NASA sphere of check case 6, the C172 in cruise and the UH-60A in level flight at 100 kt (its script
+// is this folder's: the repository has no UH-60 flight script yet).
 inline constexpr BenchCase cases[] = {
     {"sphere", "scripts/nasa/atmos_06.xml"},
     {"c172", "scripts/c172/cruise.xml"},
+    {"uh60", "tools/bench/uh60_100kt.xml"},
 };
 
 inline Scenario load_case(const BenchCase& c) { return load_scenario(source_dir() / c.script); }

@@ -12,7 +12,7 @@
 int main(int argc, char** argv)
 {
     if (argc != 3) {
-        std::fprintf(stderr, "usage: kestrel_step_probe sphere|c172|csv N\n");
+        std::fprintf(stderr, "usage: kestrel_step_probe sphere|c172|uh60|csv N\n");
         return 2;
     }
     if (std::strcmp(argv[1], "csv") == 0) {
