@@ -43,6 +43,22 @@
     <signal name="controls/engine-2-failed" description="0 engine 2 runs, 1 it has failed"/>
     <signal name="controls/brake-left" description="left main wheel brake, 0 ... 1"/>
     <signal name="controls/brake-right" description="right main wheel brake, 0 ... 1"/>
+    <!-- Stability augmentation and hold loops (the control laws at the top of <components>). -->
+    <signal name="autopilot/sas" initial="1" description="1 (the default) engages the rate-damping SAS, 0 disengages it"/>
+    <signal name="autopilot/attitude-hold" description="1 holds pitch autopilot/pitch and roll autopilot/roll by cyclic"/>
+    <signal name="autopilot/pitch" unit="deg" description="pitch attitude to hold (the trimmed pitch; the airspeed and hover holds add to it)"/>
+    <signal name="autopilot/roll" unit="deg" description="roll attitude to hold (the trimmed roll, or a bank angle; the hover hold adds to it)"/>
+    <signal name="autopilot/heading-hold" description="1 holds autopilot/heading by pedal (hover and low speed)"/>
+    <signal name="autopilot/heading" unit="deg" description="heading to hold, true"/>
+    <signal name="autopilot/turn-coordination" description="1 drives the sideslip to autopilot/sideslip by pedal (forward flight)"/>
+    <signal name="autopilot/sideslip" unit="deg" description="sideslip to hold (the trimmed one, normally about 0)"/>
+    <signal name="autopilot/airspeed-hold" description="1 holds autopilot/airspeed by pitch attitude (needs autopilot/attitude-hold)"/>
+    <signal name="autopilot/airspeed" unit="kt" description="true airspeed to hold"/>
+    <signal name="autopilot/altitude-hold" description="1 holds autopilot/altitude by collective, through a climb-rate loop"/>
+    <signal name="autopilot/altitude" unit="ft" description="height above the ellipsoid to hold"/>
+    <signal name="autopilot/vertical-speed-hold" description="1 holds the climb rate autopilot/vertical-speed by collective"/>
+    <signal name="autopilot/vertical-speed" unit="ft/min" description="climb rate to hold"/>
+    <signal name="autopilot/hover-hold" description="1 holds the ground position where it was engaged, by pitch and roll attitude (needs autopilot/attitude-hold)"/>
   </inputs>
   <!-- Limits: never exceed 195 kt (Jane's, via MScSim's documentation, and MScSim's XML), load factors -1.8 ... 4.4 (MScSim). MScSim
        multiplies each by a crash factor of 1.5; Kestrel's limits are the limit values, as the C172's
@@ -59,14 +75,164 @@
     <load_factor min="-1.8" max="4.4"/>
   </limits>
   <components>
+  <!-- Stability augmentation (SAS) and hold loops, written only with control-system components
+       (schemas/fcs.md). They add to the pilot's controls before the rigging: fcs/collective-command,
+       fcs/longitudinal-command, fcs/lateral-command and fcs/pedal-command are controls/* plus the loops'
+       outputs, and the rigging's fcs/stick-* tables read them (so the mechanical mixing acts on the sum,
+       as the UH-60's SAS servos sit in series with the pilot's rods). At a trim every loop adds nothing:
+       the SAS feeds back washed-out body rates, which are zero; each hold loop feeds back an error against
+       its reference, zero when the reference is the trimmed value, and its integral starts at zero while
+       the loop is off. All gains are engineering judgement (no data source), set from the rigging's
+       sensitivities: 1 unit of longitudinal cyclic = 14.4 deg of theta_1s, lateral 8 deg of theta_1c,
+       pedal 14.9 deg of tail-rotor pitch, collective 16 deg of theta_0.
+
+       SAS: rate damping, an analogue loop (sampling="stage"), engaged by autopilot/sas (default 1). Each
+       rate goes through a washout so a steady rate (a turn, a steady pull-up) is not opposed; each SAS
+       output is limited to +-10 % of its control's travel (+-0.2 of the cyclic's and the pedal's -1...1),
+       the real UH-60 SAS's authority.
+       pitch: 0.6 per rad/s = 0.15 deg theta_1s per deg/s, washout 2 s;
+       roll:  0.5 per rad/s = 0.07 deg theta_1c per deg/s, washout 2 s;
+       yaw:   1.0 per rad/s = 0.26 deg tail-rotor pitch per deg/s, washout 4 s (a 60 kt rate-one turn,
+       3 deg/s, is washed out in a few seconds). -->
+  <sum name="sas-engage" unit=""><input>autopilot/sas</input></sum>
+  <washout name="sas-q" unit="rad/s" start="input"><input>rates/q</input><time_constant unit="s">2</time_constant></washout>
+  <washout name="sas-p" unit="rad/s" start="input"><input>rates/p</input><time_constant unit="s">2</time_constant></washout>
+  <washout name="sas-r" unit="rad/s" start="input"><input>rates/r</input><time_constant unit="s">4</time_constant></washout>
+  <table name="sas-pitch-gain" unit=""><input>fcs/sas-q</input><breakpoints of="fcs/sas-engage">0 1</breakpoints><values unit="s/rad">0 -0.6</values></table>
+  <table name="sas-roll-gain" unit=""><input>fcs/sas-p</input><breakpoints of="fcs/sas-engage">0 1</breakpoints><values unit="s/rad">0 -0.5</values></table>
+  <table name="sas-yaw-gain" unit=""><input>fcs/sas-r</input><breakpoints of="fcs/sas-engage">0 1</breakpoints><values unit="s/rad">0 -1.0</values></table>
+  <limiter name="sas-longitudinal" unit=""><input>fcs/sas-pitch-gain</input><min>-0.2</min><max>0.2</max></limiter>
+  <limiter name="sas-lateral" unit=""><input>fcs/sas-roll-gain</input><min>-0.2</min><max>0.2</max></limiter>
+  <limiter name="sas-pedal" unit=""><input>fcs/sas-yaw-gain</input><min>-0.2</min><max>0.2</max></limiter>
+
+  <!-- Hold loops (the flight director's outer loops, a digital computer: sampling="step"). Each mode is
+       engaged by its autopilot/* input (0 or 1), its target is an input, and a mode that is off holds its
+       integrals at zero. Authority (the UH-60's trim actuators have full authority; here a limit keeps a
+       runaway visible): +-0.5 of the cyclic and pedal, +-0.3 of the collective. -->
+  <sum name="ap-attitude-off" sampling="step" unit=""><input weight="-1">autopilot/attitude-hold</input><bias>1</bias></sum>
+  <sum name="ap-heading-off" sampling="step" unit=""><input weight="-1">autopilot/heading-hold</input><bias>1</bias></sum>
+  <sum name="ap-beta-off" sampling="step" unit=""><input weight="-1">autopilot/turn-coordination</input><bias>1</bias></sum>
+  <sum name="ap-airspeed-off" sampling="step" unit=""><input weight="-1">autopilot/airspeed-hold</input><bias>1</bias></sum>
+  <sum name="ap-hover-off" sampling="step" unit=""><input weight="-1">autopilot/hover-hold</input><bias>1</bias></sum>
+  <sum name="ap-vertical-engaged" sampling="step" unit=""><input>autopilot/altitude-hold</input><input>autopilot/vertical-speed-hold</input></sum>
+  <limiter name="ap-vertical-engage" sampling="step" unit=""><input>fcs/ap-vertical-engaged</input><min>0</min><max>1</max></limiter>
+  <sum name="ap-vertical-off" sampling="step" unit=""><input weight="-1">fcs/ap-vertical-engage</input><bias>1</bias></sum>
+  <!-- Airspeed hold by pitch attitude: 1 deg nose down per kt slow (0.034 rad per m/s), integral a tenth
+       of that per second, at most +-10 deg of pitch. -->
+  <sum name="ap-airspeed-error" sampling="step" unit="m/s"><input>autopilot/airspeed</input><input weight="-1">velocity/true-airspeed</input></sum>
+  <pid name="ap-pitch-from-airspeed" sampling="step" unit="rad">
+    <input>fcs/ap-airspeed-error</input>
+    <kp>-0.034</kp><ki>-0.0034</ki>
+    <min unit="deg">-10</min><max unit="deg">10</max>
+    <reset>fcs/ap-airspeed-off</reset>
+  </pid>
+  <product name="ap-pitch-airspeed" sampling="step" unit="rad"><input>fcs/ap-pitch-from-airspeed</input><input>autopilot/airspeed-hold</input></product>
+  <!-- Hover position hold: the ground displacement since engagement, the integral of the body-axis ground
+       velocity (u forward, v right; the heading is held), commands attitude as a spring and damper,
+       x'' = -g (K_u x' + K_x x): K_x = 0.006 rad/m and K_u = 0.04 rad/(m/s) give 0.24 rad/s at a damping
+       ratio of 0.8, within +-10 deg (0.4 rad/s, with K_u = 0.065, let the hover's attitude loops
+       oscillate). -->
+  <integrator name="ap-hover-x" sampling="step" unit="m"><input>velocity/u</input><min>-50</min><max>50</max><reset>fcs/ap-hover-off</reset></integrator>
+  <integrator name="ap-hover-y" sampling="step" unit="m"><input>velocity/v</input><min>-50</min><max>50</max><reset>fcs/ap-hover-off</reset></integrator>
+  <gain name="ap-hover-pitch-u" sampling="step" unit="rad"><input>velocity/u</input><gain>0.04</gain></gain>
+  <gain name="ap-hover-pitch-x" sampling="step" unit="rad"><input>fcs/ap-hover-x</input><gain>0.006</gain></gain>
+  <gain name="ap-hover-roll-v" sampling="step" unit="rad"><input>velocity/v</input><gain>-0.04</gain></gain>
+  <gain name="ap-hover-roll-y" sampling="step" unit="rad"><input>fcs/ap-hover-y</input><gain>-0.006</gain></gain>
+  <sum name="ap-hover-pitch-sum" sampling="step" unit="rad"><input>fcs/ap-hover-pitch-u</input><input>fcs/ap-hover-pitch-x</input></sum>
+  <sum name="ap-hover-roll-sum" sampling="step" unit="rad"><input>fcs/ap-hover-roll-v</input><input>fcs/ap-hover-roll-y</input></sum>
+  <limiter name="ap-hover-pitch-limit" sampling="step" unit="rad"><input>fcs/ap-hover-pitch-sum</input><min unit="deg">-10</min><max unit="deg">10</max></limiter>
+  <limiter name="ap-hover-roll-limit" sampling="step" unit="rad"><input>fcs/ap-hover-roll-sum</input><min unit="deg">-10</min><max unit="deg">10</max></limiter>
+  <product name="ap-pitch-hover" sampling="step" unit="rad"><input>fcs/ap-hover-pitch-limit</input><input>autopilot/hover-hold</input></product>
+  <product name="ap-roll-hover" sampling="step" unit="rad"><input>fcs/ap-hover-roll-limit</input><input>autopilot/hover-hold</input></product>
+  <!-- Heading hold. The heading error, wrapped into +-180 deg, is held by bank in forward flight
+       (1 deg of bank per deg of error, at most 20 deg, from 50 kt) and by pedal at low speed (below 30 kt;
+       the two are blended between). -->
+  <sum name="ap-heading-error" sampling="step" unit="rad"><input>autopilot/heading</input><input weight="-1">attitude/yaw</input></sum>
+  <table name="ap-heading-wrap" sampling="step" unit="rad">
+    <breakpoints of="fcs/ap-heading-error">-6.2831853 -3.1415927 -3.1415926 3.1415926 3.1415927 6.2831853</breakpoints>
+    <values>0 3.1415927 -3.1415926 3.1415926 -3.1415927 0</values>
+  </table>
+  <table name="ap-bank-from-heading" sampling="step" unit="rad"><input>fcs/ap-heading-wrap</input><breakpoints of="velocity/true-airspeed" unit="kt">30 50</breakpoints><values>0 1</values></table>
+  <limiter name="ap-bank-limit" sampling="step" unit="rad"><input>fcs/ap-bank-from-heading</input><min unit="deg">-20</min><max unit="deg">20</max></limiter>
+  <product name="ap-roll-heading" sampling="step" unit="rad"><input>fcs/ap-bank-limit</input><input>autopilot/heading-hold</input></product>
+  <table name="ap-heading-for-pedal" sampling="step" unit="rad"><input>fcs/ap-heading-wrap</input><breakpoints of="velocity/true-airspeed" unit="kt">30 50</breakpoints><values>1 0</values></table>
+  <!-- Attitude hold: pitch error to longitudinal cyclic, 4 per rad (1 deg theta_1s per deg), integral
+       0.6 per rad s, damping 2 per rad/s; roll error to lateral cyclic, 3 per rad (0.42 deg theta_1c per
+       deg), integral 0.5, damping 1. Lower gains (a quarter of these) let a slow pitch-roll oscillation
+       of 10-20 s grow at 100 kt. -->
+  <sum name="ap-pitch-command" sampling="step" unit="rad"><input>autopilot/pitch</input><input>fcs/ap-pitch-airspeed</input><input>fcs/ap-pitch-hover</input></sum>
+  <sum name="ap-pitch-error" sampling="step" unit="rad"><input>fcs/ap-pitch-command</input><input weight="-1">attitude/pitch</input></sum>
+  <pid name="ap-pitch" sampling="step" unit="">
+    <input>fcs/ap-pitch-error</input>
+    <kp>4.0</kp><ki>0.6</ki><kd>2.0</kd>
+    <measurement>attitude/pitch</measurement>
+    <derivative_filter unit="s">0.1</derivative_filter>
+    <min>-0.5</min><max>0.5</max>
+    <reset>fcs/ap-attitude-off</reset>
+  </pid>
+  <product name="ap-longitudinal" sampling="step" unit=""><input>fcs/ap-pitch</input><input>autopilot/attitude-hold</input></product>
+  <sum name="ap-roll-command" sampling="step" unit="rad"><input>autopilot/roll</input><input>fcs/ap-roll-hover</input><input>fcs/ap-roll-heading</input></sum>
+  <sum name="ap-roll-error" sampling="step" unit="rad"><input>fcs/ap-roll-command</input><input weight="-1">attitude/roll</input></sum>
+  <pid name="ap-roll" sampling="step" unit="">
+    <input>fcs/ap-roll-error</input>
+    <kp>3.0</kp><ki>0.5</ki><kd>1.0</kd>
+    <measurement>attitude/roll</measurement>
+    <derivative_filter unit="s">0.1</derivative_filter>
+    <min>-0.5</min><max>0.5</max>
+    <reset>fcs/ap-attitude-off</reset>
+  </pid>
+  <product name="ap-lateral" sampling="step" unit=""><input>fcs/ap-roll</input><input>autopilot/attitude-hold</input></product>
+  <!-- Heading hold by pedal (low speed): 1.5 per rad (0.4 deg of tail-rotor pitch per deg), integral
+       0.3, with yaw-rate damping 0.5 per rad/s. -->
+  <pid name="ap-yaw" sampling="step" unit="">
+    <input>fcs/ap-heading-for-pedal</input>
+    <kp>1.5</kp><ki>0.3</ki>
+    <min>-0.5</min><max>0.5</max>
+    <reset>fcs/ap-heading-off</reset>
+  </pid>
+  <gain name="ap-yaw-damper" sampling="step" unit=""><input>rates/r</input><gain>-0.5</gain></gain>
+  <sum name="ap-yaw-out" sampling="step" unit=""><input>fcs/ap-yaw</input><input>fcs/ap-yaw-damper</input></sum>
+  <product name="ap-pedal-heading" sampling="step" unit=""><input>fcs/ap-yaw-out</input><input>autopilot/heading-hold</input></product>
+  <!-- Turn coordination: sideslip to autopilot/sideslip by pedal, 1.5 per rad, integral 0.5 (sideslip
+       from the right, beta > 0, is cured by right pedal). -->
+  <sum name="ap-beta-error" sampling="step" unit="rad"><input>aero/beta</input><input weight="-1">autopilot/sideslip</input></sum>
+  <pid name="ap-beta" sampling="step" unit="">
+    <input>fcs/ap-beta-error</input>
+    <kp>1.5</kp><ki>0.5</ki>
+    <min>-0.5</min><max>0.5</max>
+    <reset>fcs/ap-beta-off</reset>
+  </pid>
+  <product name="ap-pedal-beta" sampling="step" unit=""><input>fcs/ap-beta</input><input>autopilot/turn-coordination</input></product>
+  <!-- Height and climb-rate hold by collective: the height error commands 0.15 m/s per m of climb, at
+       most 1000 ft/min; the climb-rate error drives the collective, 0.03 per m/s (0.5 deg theta_0 per
+       m/s), integral 0.01 per m. -->
+  <sum name="ap-altitude-error" sampling="step" unit="m"><input>autopilot/altitude</input><input weight="-1">position/height</input></sum>
+  <gain name="ap-climb-from-altitude" sampling="step" unit="m/s"><input>fcs/ap-altitude-error</input><gain>0.15</gain></gain>
+  <limiter name="ap-climb-limit" sampling="step" unit="m/s"><input>fcs/ap-climb-from-altitude</input><min unit="ft/min">-1000</min><max unit="ft/min">1000</max></limiter>
+  <product name="ap-climb-a" sampling="step" unit="m/s"><input>fcs/ap-climb-limit</input><input>autopilot/altitude-hold</input></product>
+  <product name="ap-climb-s" sampling="step" unit="m/s"><input>autopilot/vertical-speed</input><input>autopilot/vertical-speed-hold</input></product>
+  <sum name="ap-climb-command" sampling="step" unit="m/s"><input>fcs/ap-climb-a</input><input>fcs/ap-climb-s</input></sum>
+  <sum name="ap-climb-error" sampling="step" unit="m/s"><input>fcs/ap-climb-command</input><input weight="-1">velocity/climb-rate</input></sum>
+  <pid name="ap-vertical" sampling="step" unit="">
+    <input>fcs/ap-climb-error</input>
+    <kp>0.03</kp><ki>0.01</ki>
+    <min>-0.3</min><max>0.3</max>
+    <reset>fcs/ap-vertical-off</reset>
+  </pid>
+  <product name="ap-collective" sampling="step" unit=""><input>fcs/ap-vertical</input><input>fcs/ap-vertical-engage</input></product>
+  <!-- The commands the rigging reads: the pilot's controls plus the SAS and hold-loop outputs. -->
+  <sum name="collective-command" unit=""><input>controls/collective</input><input>fcs/ap-collective</input></sum>
+  <sum name="longitudinal-command" unit=""><input>controls/longitudinal</input><input>fcs/sas-longitudinal</input><input>fcs/ap-longitudinal</input></sum>
+  <sum name="lateral-command" unit=""><input>controls/lateral</input><input>fcs/sas-lateral</input><input>fcs/ap-lateral</input></sum>
+  <sum name="pedal-command" unit=""><input>controls/pedal</input><input>fcs/sas-pedal</input><input>fcs/ap-pedal-heading</input><input>fcs/ap-pedal-beta</input></sum>
   <!-- Control rigging (GenHel: NASA CR-166309 and TM-85890, as TM-88360 lists it). The pilot's controls
        in inches of travel, clamped at the stops: x_c = 10 in (collective - 0.5) (the collective's travel
        in inches is not in the data: 10 in is assumed, and the mixing is measured from mid travel),
        x_b = 5 in longitudinal, x_a = 5 in lateral, x_p = 2.69 in pedal. -->
-  <table name="stick-collective" unit="in"><breakpoints of="controls/collective">0 1</breakpoints><values>-5 5</values></table>
-  <table name="stick-longitudinal" unit="in"><breakpoints of="controls/longitudinal">-1 1</breakpoints><values>-5 5</values></table>
-  <table name="stick-lateral" unit="in"><breakpoints of="controls/lateral">-1 1</breakpoints><values>-5 5</values></table>
-  <table name="stick-pedal" unit="in"><breakpoints of="controls/pedal">-1 1</breakpoints><values>-2.69 2.69</values></table>
+  <table name="stick-collective" unit="in"><breakpoints of="fcs/collective-command">0 1</breakpoints><values>-5 5</values></table>
+  <table name="stick-longitudinal" unit="in"><breakpoints of="fcs/longitudinal-command">-1 1</breakpoints><values>-5 5</values></table>
+  <table name="stick-lateral" unit="in"><breakpoints of="fcs/lateral-command">-1 1</breakpoints><values>-5 5</values></table>
+  <table name="stick-pedal" unit="in"><breakpoints of="fcs/pedal-command">-1 1</breakpoints><values>-2.69 2.69</values></table>
   <!-- Mechanical mixing, inch per inch: x_p' = x_p - 0.289 x_c, x_b' = x_b - 0.164 x_c - 0.575 x_p,
        x_a' = x_a - 0.16 x_c. -->
   <sum name="mixed-pedal" unit="in">
@@ -87,7 +253,7 @@
        the mixed signals can reach (|x_b'| <= 7.37 in, |x_a'| <= 5.8 in, |x_p'| <= 4.14 in), so they never
        clamp.
        theta_0 = 9.9 deg + 16 deg x collective: collective pitch at the blade cuff. -->
-  <table name="main-rotor-collective" unit="deg"><breakpoints of="controls/collective">0 1</breakpoints><values>9.9 25.9</values></table>
+  <table name="main-rotor-collective" unit="deg"><breakpoints of="fcs/collective-command">0 1</breakpoints><values>9.9 25.9</values></table>
   <!-- theta_1s = -2.1 deg + 2.88 deg/in x_b': positive tilts the disc aft (aft stick). MScSim's range is
        12.3 deg one way and 16.5 deg the other, 28.8 deg = 10 in x 2.88 deg/in, centred 2.1 deg off; the
        larger part is taken as the forward one (-16.5 deg full forward ... +12.3 deg full aft), as a
