@@ -200,6 +200,7 @@ RotorModel test_rotor(double direction)
     m.disc_area = pi * m.radius * m.radius;
     m.hub_stiffness = 0.5 * m.blades * m.hinge_offset * m.blade_first_moment;
     m.flap_frequency_squared = 1.0 + m.hinge_offset * m.blade_first_moment / m.blade_inertia;
+    m.lock_per_density = m.lift_slope * m.chord * std::pow(m.radius, 4) / m.blade_inertia;
     m.spin_bas = Vec3(0.0, 0.0, -direction);
     return m;
 }

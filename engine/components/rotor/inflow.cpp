@@ -35,8 +35,12 @@ double ground_effect_factor(double height_over_radius, double mu, double lambda_
 
 double glauert_lambda_1c(double lambda_i0, double mu, double mu_z)
 {
-    const double chi = std::atan2(mu, lambda_i0 - mu_z); // in [0, π] for μ ≥ 0
-    return chi < 0.5 * std::numbers::pi ? lambda_i0 * std::tan(0.5 * chi) : lambda_i0 / std::tan(0.5 * chi);
+    // With χ = atan2(μ, d), d = λ_i0 − μ_z, and r = √(μ² + d²): tan(χ/2) = μ/(r + d) = (r − d)/μ, whose
+    // first form is exact for χ < π/2 (d > 0) and the second's reciprocal, cot(χ/2) = (r + d)/μ, beyond.
+    const double d = lambda_i0 - mu_z, r = std::sqrt(mu * mu + d * d);
+    if (d > 0.0)
+        return lambda_i0 * mu / (r + d);
+    return mu > 0.0 ? lambda_i0 * (r + d) / mu : 0.0;
 }
 
 double inflow_thrust(const InflowProblem& pb, double lambda_m)
@@ -53,7 +57,7 @@ double momentum_inflow_target(const InflowProblem& pb, double lambda_m, double t
     const double w = descent_weight(pb.mu, mu_z);
     double target = 0.0;
     if (w < 1.0) {
-        const double v = std::hypot(pb.mu, mu_z - lm); // V'/(ΩR) (eq. 2.84)
+        const double v = std::sqrt(pb.mu * pb.mu + (mu_z - lm) * (mu_z - lm)); // V'/(ΩR) (eq. 2.84)
         target += (1.0 - w) * half_ct / std::max(v, 1e-9);
     }
     if (w > 0.0)
@@ -66,12 +70,34 @@ double dynamic_inflow_rate(const InflowProblem& pb, double lambda_m, double thru
     const double sign = thrust < 0.0 ? -1.0 : 1.0;
     const double mu_z = sign * pb.mu_z, lm = sign * lambda_m, half_ct = 0.5 * sign * thrust;
     const double w = descent_weight(pb.mu, mu_z);
-    const double v = std::hypot(pb.mu, mu_z - lm);
+    const double v = std::sqrt(pb.mu * pb.mu + (mu_z - lm) * (mu_z - lm));
     double forcing = 2.0 * (1.0 - w) * half_ct - 2.0 * v * lm;
     if (w > 0.0)
         forcing += 2.0 * v * w * axial_inflow(mu_z, std::sqrt(half_ct));
     return sign * 3.0 * std::numbers::pi / 8.0 * forcing;
 }
+
+namespace {
+
+// dR/dλ_m of R = λ_m − target(λ_m, C_T(k·λ_m)): exact where eq. 2.90 alone sets the target (w = 0),
+// R = λ − C_T/(2V) with V = √(μ² + (μ_z − λ)²); by central differences in descent's blend.
+template <class Residual>
+double residual_slope(const InflowProblem& pb, double lm, const Residual& residual)
+{
+    const double ct = inflow_thrust(pb, lm);
+    if (descent_weight(pb.mu, ct < 0.0 ? -pb.mu_z : pb.mu_z) > 0.0) {
+        const double h = 1e-7 * std::max(std::abs(lm), 1e-3);
+        return (residual(lm + h) - residual(lm - h)) / (2.0 * h);
+    }
+    const double z = std::max(pb.height_over_radius, 0.5), g2 = 1.0 / (16.0 * z * z);
+    const double l2 = lm * lm, m2 = pb.mu * pb.mu, den = l2 + m2 + std::numeric_limits<double>::min();
+    const double k = 1.0 - g2 * l2 / den, dk = -g2 * 2.0 * lm * m2 / (den * den);
+    const double dct = -pb.thrust_slope * (k + lm * dk);
+    const double dz = pb.mu_z - lm, v = std::max(std::sqrt(m2 + dz * dz), 1e-9);
+    return 1.0 - (0.5 * dct / v + 0.5 * ct * dz / (v * v * v));
+}
+
+} // namespace
 
 InflowSolution solve_inflow(const InflowProblem& pb)
 {
@@ -104,8 +130,7 @@ InflowSolution solve_inflow(const InflowProblem& pb)
         } else {
             hi = x;
         }
-        const double h = 1e-7 * std::max(std::abs(x), 1e-3);
-        const double slope = (residual(x + h) - residual(x - h)) / (2.0 * h);
+        const double slope = residual_slope(pb, x, residual);
         double next = x - r / slope;
         const bool inside = slope != 0.0 && next > std::min(lo, hi) && next < std::max(lo, hi);
         if (!inside)

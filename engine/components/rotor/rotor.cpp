@@ -95,6 +95,7 @@ public:
         const double tip_speed = in.speed * model_.radius;
         if (dynamic && tip_speed > 0.0)
             in.lambda_m = io.x[0] / tip_speed;
+        in.want_angles = io.outputs_wanted;
         const RotorPoint r = evaluate_rotor(model_, in);
         if (dynamic)
             io.xdot[0] = tip_speed > 0.0 ? r.induced_velocity_rate : -io.x[0];

@@ -33,10 +33,12 @@ RotorPoint evaluate_rotor(const RotorModel& m, const RotorInput& in)
     const double tip_speed = omega * m.radius;
 
     // Hub velocity and rates in rotor, control and control-wind axes (eq. 2.101-2.108).
-    const Mat3 bas2ctl = rotor_to_control(m.direction, in.cyclic_lateral, in.cyclic_longitudinal) * m.bas2rot;
+    const bool cyclic = in.cyclic_lateral != 0.0 || in.cyclic_longitudinal != 0.0; // never on a tail rotor
+    const Mat3 bas2ctl =
+        cyclic ? Mat3(rotor_to_control(m.direction, in.cyclic_lateral, in.cyclic_longitudinal) * m.bas2rot) : m.bas2rot;
     const Vec3 vel_ctl = bas2ctl * in.vel_hub_bas;
     const Vec3 omg_ctl = bas2ctl * in.omg_bas;
-    const double u_horizontal = std::hypot(vel_ctl.x(), vel_ctl.y());
+    const double u_horizontal = std::sqrt(vel_ctl.x() * vel_ctl.x() + vel_ctl.y() * vel_ctl.y());
     double cos_w = 1.0, sin_w = 0.0; // the wind's azimuth in the control axes, T(β) of eq. 2.107
     if (u_horizontal > 0.0) {
         cos_w = vel_ctl.x() / u_horizontal;
@@ -80,7 +82,7 @@ RotorPoint evaluate_rotor(const RotorModel& m, const RotorInput& in)
     // Flapping (eq. 2.200-2.205 as solved in blade_element.h), with the Lock number at this density.
     BladeProperties blade;
     blade.tip_loss = m.tip_loss;
-    blade.lock = in.density * m.lift_slope * m.chord * std::pow(m.radius, 4) / m.blade_inertia;
+    blade.lock = in.density * m.lock_per_density;
     blade.flap_frequency_squared = m.flap_frequency_squared;
     blade.weight = g0 * m.blade_first_moment / (m.blade_inertia * omega * omega);
     const Flapping flap = solve_flapping(flow, blade);
@@ -100,8 +102,10 @@ RotorPoint evaluate_rotor(const RotorModel& m, const RotorInput& in)
     const Vec3 n_cw(flap.beta_1c, -m.direction * flap.beta_1s, -1.0);
     const Vec3 n_ctl(cos_w * n_cw.x() - sin_w * n_cw.y(), sin_w * n_cw.x() + cos_w * n_cw.y(), n_cw.z());
     const Vec3 n_rot = m.bas2rot * (ctl2bas * n_ctl);
-    out.disc_tilt_aft = std::atan2(-n_rot.x(), -n_rot.z());
-    out.disc_tilt_right = std::atan2(n_rot.y(), -n_rot.z());
+    if (in.want_angles) {
+        out.disc_tilt_aft = std::atan2(-n_rot.x(), -n_rot.z());
+        out.disc_tilt_right = std::atan2(n_rot.y(), -n_rot.z());
+    }
     // The hinge offset's hub moment: each blade's centrifugal pull, at offset e from the shaft, tilted
     // with the disc: N_b/2·e·S_B·Ω² per rad (roll with a right tilt, pitch up with an aft tilt).
     const double k_hub = m.hub_stiffness * omega * omega;
@@ -121,7 +125,8 @@ RotorPoint evaluate_rotor(const RotorModel& m, const RotorInput& in)
     out.lambda_i = lambda_i;
     out.lambda_1c = flow.lambda_1c;
     out.lambda_m = lambda_m;
-    out.wake_skew = std::atan2(flow.mu, lambda_i - mu_z);
+    if (in.want_angles)
+        out.wake_skew = std::atan2(flow.mu, lambda_i - mu_z);
     out.lock_number = blade.lock;
     out.flapping = flap;
     if (!out.inflow_converged) {

@@ -41,6 +41,7 @@ struct RotorModel {
     double disc_area = 0.0;        // πR²
     double hub_stiffness = 0.0;    // N_b/2·e·S_B: hub moment per rad of disc tilt, per Ω² [kg·m²]
     double flap_frequency_squared = 1.0; // ν² = 1 + e·S_B/J_B
+    double lock_per_density = 0.0; // a·c·R⁴/J_B: the Lock number per kg/m³
     Vec3 spin_bas = Vec3::UnitZ(); // the rotor's angular velocity direction in body axes
 };
 
@@ -55,6 +56,7 @@ struct RotorInput {
     double cyclic_longitudinal = 0.0; // θ_1s [rad]: positive tilts the control axes (and the disc) aft
     double height_over_radius = 1e9; // hub over the ground along the shaft, over R
     double lambda_m = 0.0;       // dynamic inflow: the state λ_m = v_i/(ΩR) before the ground effect
+    bool want_angles = true;     // compute the disc's tilt and the wake skew (outputs only)
 };
 
 struct RotorPoint {

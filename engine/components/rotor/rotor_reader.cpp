@@ -102,6 +102,7 @@ RotorModel read_rotor(const XmlNode& node, bool tail)
     m.disc_area = std::numbers::pi * m.radius * m.radius;
     m.hub_stiffness = 0.5 * m.blades * m.hinge_offset * m.blade_first_moment;
     m.flap_frequency_squared = 1.0 + m.hinge_offset * m.blade_first_moment / m.blade_inertia;
+    m.lock_per_density = m.lift_slope * m.chord * std::pow(m.radius, 4) / m.blade_inertia;
     const double e = m.hinge_offset;
     m.polar_inertia = m.blades * (m.blade_inertia + 2.0 * e * m.blade_first_moment + e * e * m.blade_mass);
     if (const auto h = node.child("hub_inertia")) {
