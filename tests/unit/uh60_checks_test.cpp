@@ -3,7 +3,9 @@
 // (NASA TM-88360's flight test: 16 000 lb, density altitude 5 250 ft). aircraft/uh60/README.md shows
 // every figure these tests measure.
 #include "sim/simulation.h"
+#include "script/scenario.h"
 #include "trim/trim.h"
+#include "trim/trim_sweep.h"
 #include "reference_data.h"
 #include "test_kit.h"
 
@@ -146,5 +148,21 @@ TEST_CASE("UH-60A level flight at sea level: the power bucket, and the disc tilt
         const double tilt = sim.signal(h.id("rotor/main-rotor/flapping-aft"));
         CHECK(tilt > previous);
         previous = tilt;
+    }
+}
+
+TEST_CASE("UH-60A: the bundled trim sweep converges at every speed from hover to 150 kt", "[uh60][checks]")
+{
+    // scripts/uh60/trim_sweep.xml, swept as aircraft/uh60/README.md's table is.
+    const Scenario s = load_scenario(test::source_dir() / "scripts/uh60/trim_sweep.xml");
+    REQUIRE(s.trim);
+    Simulation sim(s.vehicle, s.environment, s.step);
+    const TrimSweep sweep = parse_trim_sweep("airspeed=0:150:10kt");
+    const auto points = trim_sweep(sim, s.initial, *s.trim, sweep, {}, s.start_time);
+    REQUIRE(points.size() == 16);
+    for (const auto& p : points) {
+        INFO(p.value << " kt: " << p.result.message);
+        CHECK(p.result.ok);
+        CHECK(p.result.iterations < 60);
     }
 }
