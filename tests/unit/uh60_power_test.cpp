@@ -7,6 +7,7 @@
 // it flies and its criteria; the figures measured are printed with -s.
 #include <catch2/catch.hpp>
 
+#include "io/csv_read.h"
 #include "reference_data.h"
 #include "script/runner.h"
 #include "script/scenario.h"
@@ -15,10 +16,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -48,33 +47,13 @@ struct Table {
     std::size_t rows() const { return columns.empty() ? 0 : columns.begin()->second.size(); }
 };
 
-Table read_csv(const std::filesystem::path& path)
+// The script's CSV output by column name (io/csv_read.h reads it).
+Table read_table(const std::filesystem::path& path)
 {
-    std::ifstream in(path);
-    INFO(path.string());
-    REQUIRE(in);
-    std::string line;
-    REQUIRE(std::getline(in, line));
-    std::vector<std::string> headers;
-    {
-        std::istringstream s(line);
-        std::string field;
-        while (std::getline(s, field, ','))
-            headers.push_back(field);
-    }
+    const CsvTable csv = read_csv(path.string());
     Table t;
-    for (const auto& h : headers)
-        t.columns[h];
-    while (std::getline(in, line)) {
-        if (line.empty())
-            continue;
-        std::istringstream s(line);
-        std::string field;
-        for (const auto& h : headers) {
-            REQUIRE(std::getline(s, field, ','));
-            t.columns[h].push_back(std::stod(field));
-        }
-    }
+    for (std::size_t c = 0; c < csv.header.size(); ++c)
+        t.columns[csv.header[c]] = csv.columns[c];
     return t;
 }
 
@@ -119,7 +98,7 @@ Flown fly(const char* script, const char* tag)
     INFO(f.result.failure);
     REQUIRE(f.result.ok);
     REQUIRE(f.result.outputs.size() == 1);
-    f.table = read_csv(f.result.outputs.front());
+    f.table = read_table(f.result.outputs.front());
     f.limits_exceeded = watch.max[0];
     return f;
 }
