@@ -34,7 +34,20 @@ EventAction read_action(const XmlNode& a, const Vehicle& vehicle, const std::vec
         const Dimension& d = act.target.dim;
         if (kind == "set") {
             act.kind = EventAction::Kind::set;
-            act.value = a.attribute_quantity("value", d);
+            if (const auto from = a.attribute("from")) {
+                // "Hold what you have": the target takes the source's value when the event fires.
+                if (a.attribute("value"))
+                    a.fail("a <set> takes a value or a signal to copy (from), not both");
+                std::string why;
+                act.source = make_resolver(vehicle, variables)(*from, why);
+                if (!act.source)
+                    fail_unknown_name(a, *from, why);
+                if (!(act.source->dim == d))
+                    a.fail("from=\"" + *from + "\" is " + describe(act.source->dim) + ", but '" +
+                           a.required_attribute("signal") + "' is " + describe(d));
+            } else {
+                act.value = a.attribute_quantity("value", d);
+            }
         } else if (kind == "ramp") {
             act.kind = EventAction::Kind::ramp;
             act.value = a.attribute_quantity("to", d);

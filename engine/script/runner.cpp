@@ -130,7 +130,7 @@ private:
                 return m.target.kind == a.target.kind && m.target.index == a.target.index;
             });
             switch (a.kind) {
-            case EventAction::Kind::set: write(a.target, a.value); break;
+            case EventAction::Kind::set: write(a.target, a.source ? value(*a.source) : a.value); break;
             case EventAction::Kind::increment: write(a.target, value(a.target) + a.value); break;
             case EventAction::Kind::ramp: motions_.push_back({a.target, true, value(a.target), a.value, t, a.duration}); break;
             case EventAction::Kind::approach:
@@ -287,10 +287,14 @@ RunResult run_scenario(const Scenario& s, Simulation& sim, const std::filesystem
     for (const OutputSpec& o : s.outputs)
         for (const auto& c : o.columns)
             sim.watch(c.signal);
-    for (const EventSpec& e : s.events)
+    for (const EventSpec& e : s.events) {
         if (e.when)
             for (SignalId id : e.when->signals())
                 sim.watch(id);
+        for (const EventAction& a : e.actions)
+            if (a.source && a.source->kind == ValueRef::Kind::signal)
+                sim.watch(a.source->index);
+    }
     if (s.end_when)
         for (SignalId id : s.end_when->signals())
             sim.watch(id);

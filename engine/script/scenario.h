@@ -36,6 +36,7 @@ struct EventAction {
     enum class Kind { set, ramp, approach, increment, notify, trim, end } kind = Kind::set;
     ValueRef target;          // an input signal or a script variable (set, ramp, approach, increment)
     double value = 0.0;       // SI: the value set, a ramp's or an approach's target, the increment
+    std::optional<ValueRef> source; // set from="…": the value of this signal or variable when it fires
     double duration = 0.0;    // ramp: its duration; approach: its time constant [s]
     std::string message;      // notify
     std::vector<OutputColumn> shown; // notify: signals printed with the message

@@ -34,7 +34,7 @@
   </trim>
   <run step="0.01 s" end="45 s"/>
   <event time="0 s">
-    <set signal="autopilot/pitch" value="-2.1773 deg"/><set signal="autopilot/roll" value="-0.8828 deg"/>
+    <set signal="autopilot/pitch" from="attitude/pitch"/><set signal="autopilot/roll" from="attitude/roll"/>
     <set signal="autopilot/heading" value="0 deg"/><set signal="autopilot/airspeed" value="100 kt"/>
     <set signal="autopilot/altitude" value="5250 ft"/>
     <set signal="autopilot/attitude-hold" value="1"/><set signal="autopilot/heading-hold" value="1"/>

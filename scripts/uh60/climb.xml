@@ -23,7 +23,7 @@
   </trim>
   <run step="0.01 s" end="60 s"/>
   <event time="0 s">
-    <set signal="autopilot/pitch" value="-3.8223 deg"/><set signal="autopilot/roll" value="-0.8516 deg"/>
+    <set signal="autopilot/pitch" from="attitude/pitch"/><set signal="autopilot/roll" from="attitude/roll"/>
     <set signal="autopilot/heading" value="0 deg"/><set signal="autopilot/airspeed" value="70 kt"/>
     <set signal="autopilot/altitude" value="1000 ft"/><set signal="autopilot/vertical-speed" value="0 ft/min"/>
     <set signal="autopilot/attitude-hold" value="1"/><set signal="autopilot/heading-hold" value="1"/>

@@ -20,7 +20,7 @@
   </trim>
   <run step="0.01 s" end="60 s"/>
   <event time="0 s">
-    <set signal="autopilot/pitch" value="2.2169 deg"/><set signal="autopilot/roll" value="-2.1433 deg"/>
+    <set signal="autopilot/pitch" from="attitude/pitch"/><set signal="autopilot/roll" from="attitude/roll"/>
     <set signal="autopilot/heading" value="0 deg"/><set signal="autopilot/altitude" value="4.81 m"/>
     <set signal="autopilot/attitude-hold" value="1"/><set signal="autopilot/heading-hold" value="1"/>
     <set signal="autopilot/altitude-hold" value="1"/><set signal="autopilot/hover-hold" value="1"/>

@@ -29,7 +29,7 @@
   </trim>
   <run step="0.01 s" end="50 s"/>
   <event time="0 s">
-    <set signal="autopilot/pitch" value="-3.6551 deg"/><set signal="autopilot/roll" value="-0.9221 deg"/>
+    <set signal="autopilot/pitch" from="attitude/pitch"/><set signal="autopilot/roll" from="attitude/roll"/>
     <set signal="autopilot/airspeed" value="60 kt"/><set signal="autopilot/altitude" value="1000 ft"/>
     <set signal="autopilot/sideslip" value="0 deg"/>
     <set signal="autopilot/attitude-hold" value="1"/><set signal="autopilot/airspeed-hold" value="1"/>

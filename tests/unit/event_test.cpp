@@ -237,3 +237,22 @@ TEST_CASE("the script's random seed sets every noise source: the same seed repea
     CHECK(a != c);
     CHECK(a.back() != 0.0);
 }
+
+TEST_CASE("a set from a signal or variable copies its value when the event fires", "[events]")
+{
+    const auto f = fly(R"x(
+  <event time="0.5 s"><increment signal="test/count" by="3"/></event>
+  <event time="1.0 s"><set signal="test/u" from="test/count"/></event>
+  <event time="1.5 s"><increment signal="test/count" by="4"/></event>)x");
+    REQUIRE(f.result.ok);
+    CHECK(f.at("u", 0.99) == 0.0);
+    CHECK(f.at("u", 1.0) == 3.0);
+    CHECK(f.at("u", 2.0) == 3.0); // a copy, not a link
+    CHECK(f.at("count", 2.0) == 7.0);
+    CHECK_THAT(load_error(R"x(<event time="1 s"><set signal="test/u" from="time"/></event>)x"),
+               Catch::Contains("from=\"time\" is time") && Catch::Contains("but 'test/u' is"));
+    CHECK_THAT(load_error(R"x(<event time="1 s"><set signal="test/u" from="test/count" value="1"/></event>)x"),
+               Catch::Contains("a <set> takes a value or a signal to copy (from), not both"));
+    CHECK_THAT(load_error(R"x(<event time="1 s"><set signal="test/u" from="test/cont"/></event>)x"),
+               Catch::Contains("test/cont"));
+}

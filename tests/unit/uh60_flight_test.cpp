@@ -38,13 +38,11 @@ TEST_CASE("the trimmed UH-60A holds 100 kt for 30 s on its SAS and hold loops", 
     REQUIRE(s.trim);
     const Vehicle& v = *s.vehicle;
 
-    // The trim the script's hold references were taken from: they must still be the trimmed values.
+    // The script's hold references take the trimmed attitude (<set from="attitude/pitch">).
     Simulation sim(s.vehicle, s.environment, s.step);
     const TrimResult t = trim(sim, s.initial, *s.trim, s.start_time);
     INFO(t.message);
     REQUIRE(t.ok);
-    CHECK(t.pitch == Approx(-2.1773 * deg).margin(0.01 * deg));
-    CHECK(t.roll == Approx(-0.8828 * deg).margin(0.01 * deg));
     // At the trim (zero rates, loops off) the commands the rigging reads are the pilot's controls.
     for (const char* axis : {"collective", "longitudinal", "lateral", "pedal"}) {
         INFO(axis);
