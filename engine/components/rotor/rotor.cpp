@@ -7,6 +7,7 @@
 #include "components/rotor/rotor_model.h"
 
 #include <cmath>
+#include <numbers>
 #include <string>
 
 namespace kestrel {
@@ -42,7 +43,7 @@ public:
             ctx.add_states({{p + "induced-velocity", dim::velocity}});
             // The inflow's time constant is shortest at high advance ratio; at μ = 0.5 RK4 needs
             // Δt < 2.78·τ (its stability bound on the real axis).
-            const double tau = 8.0 / (3.0 * 3.141592653589793) / (4.0 * model_.nominal_speed * 0.5);
+            const double tau = 8.0 / (3.0 * std::numbers::pi) / (4.0 * model_.nominal_speed * 0.5);
             ctx.limit_step(2.78 * tau, "rotor '" + name() + "': its dynamic inflow at μ = 0.5 (use inflow=\"quasi-steady\" for larger steps)");
         }
         auto out = [&](const char* what, const Dimension& d, const char* description) {
